@@ -3,7 +3,14 @@ import pytest
 import skrf
 
 from wptskin.errors import InputError
-from wptskin.iotools.export import spice_subcircuit, to_network, write_spice, write_touchstone
+from wptskin.iotools import read_touchstone
+from wptskin.iotools.export import (
+    spice_subcircuit,
+    to_network,
+    with_vna_noise,
+    write_spice,
+    write_touchstone,
+)
 
 FREQ = np.array([6.7e6, 6.78e6, 6.8e6])
 
@@ -31,6 +38,29 @@ def test_touchstone_written_and_read_back(tmp_path):
     s = back.s if hasattr(back, "s") else back.get_sparameter_arrays()[1]
     np.testing.assert_allclose(skrf.network.s2z(s, 50), z_link(FREQ), rtol=1e-9)
     assert sorted(p.name for p in path.parent.iterdir()) == ["link.s2p"]
+
+
+def test_dotted_names_keep_their_data(tmp_path):
+    # scikit-rf would take "5cm" in "distance_0.5cm" for an extension and write elsewhere
+    path = write_touchstone(tmp_path / "distance_0.5cm.s2p", FREQ, z_link(FREQ))
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["distance_0.5cm.s2p"]
+    np.testing.assert_allclose(read_touchstone(path).network.z, z_link(FREQ), rtol=1e-9)
+
+
+def test_vna_noise_is_seeded_symmetric_and_of_the_stated_size():
+    f = np.linspace(6e6, 7e6, 4000)
+    z = z_link(f)
+    a, b = with_vna_noise(f, z, 1e-3, 5), with_vna_noise(f, z, 1e-3, 5)
+    assert np.array_equal(a, b) and not np.array_equal(a, with_vna_noise(f, z, 1e-3, 6))
+    assert np.allclose(a, np.swapaxes(a, 1, 2), rtol=1e-12, atol=0)
+    ds = skrf.network.z2s(a, 50) - skrf.network.z2s(z, 50)
+    # 4000 draws per part: the sample standard deviation is within 5 % of the level
+    for part in (ds.real, ds.imag):
+        assert np.std(part[:, 0, 1]) == pytest.approx(1e-3, rel=0.05, abs=0)
+        assert np.std(part[:, 1, 1]) == pytest.approx(1e-3, rel=0.05, abs=0)
+    assert np.allclose(with_vna_noise(f, z, 0.0, 1), z, rtol=1e-12, atol=0)
+    with pytest.raises(InputError, match="`level` must be a non-negative number"):
+        with_vna_noise(f, z, -1.0, 1)
 
 
 def test_spice_subcircuit_lines():

@@ -16,7 +16,8 @@ import numpy as np
 from wptskin.errors import InputError
 from wptskin.iotools._atomic import atomic_path
 
-__all__ = ["to_network", "write_touchstone", "spice_subcircuit", "write_spice"]
+__all__ = ["to_network", "with_vna_noise", "write_touchstone", "spice_subcircuit",
+           "write_spice"]
 
 
 def _check_z(frequency, z):
@@ -58,6 +59,40 @@ def to_network(frequency, z, name: str = "wptskin", z0: float = 50.0):
     return network
 
 
+def with_vna_noise(frequency, z, level: float, seed: int, z0: float = 50.0) -> np.ndarray:
+    """Impedances with a VNA's trace noise: complex Gaussian noise added to S.
+
+    Parameters
+    ----------
+    frequency, z, z0
+        As for :func:`to_network`.
+    level : float
+        Standard deviation of the real and of the imaginary part of the noise added to
+        every S-parameter [1] (1e-3 is -60 dB, a typical trace noise at narrow IF
+        bandwidth).
+    seed : int
+        Seed of numpy's default generator: the same seed gives the same noise.
+
+    Returns
+    -------
+    numpy.ndarray, shape (F, N, N), complex
+        The noisy impedance matrices [ohm], symmetrised if ``z`` was symmetric (the
+        noise of S_ij and S_ji is the same draw, as the data of a reciprocal device
+        averaged by the VNA's firmware would not be; it keeps the file reciprocal).
+    """
+    import skrf
+
+    freq, zz = _check_z(frequency, z)
+    if not np.isfinite(level) or level < 0:
+        raise InputError(f"`level` must be a non-negative number; got {level!r}.")
+    s = skrf.network.z2s(zz, z0)
+    rng = np.random.default_rng(seed)
+    noise = level * (rng.standard_normal(s.shape) + 1j * rng.standard_normal(s.shape))
+    if np.allclose(zz, np.swapaxes(zz, 1, 2)):
+        noise = np.triu(noise) + np.swapaxes(np.triu(noise, 1), 1, 2)
+    return skrf.network.s2z(s + noise, z0)
+
+
 def write_touchstone(path: str | os.PathLike, frequency, z, z0: float = 50.0,
                      comments: str = "") -> Path:
     """Write impedance parameters as a Touchstone file (.sNp, S in MA at ``z0``).
@@ -78,13 +113,11 @@ def write_touchstone(path: str | os.PathLike, frequency, z, z0: float = 50.0,
     """
     network = to_network(frequency, z, Path(path).stem, z0)
     target = Path(path).with_suffix(f".s{network.nports}p")
+    # return_string: scikit-rf would read a dot in the name ("0.5cm") as an extension
+    text = network.write_touchstone(return_string=True, skrf_comment=False, form="ma",
+                                    write_z0=False)
+    header = "".join(f"! {line}\n" for line in _ascii(comments).splitlines())
     with atomic_path(target) as tmp:
-        network.write_touchstone(str(tmp.with_suffix("")), skrf_comment=False,
-                                 form="ma", write_z0=False)
-        written = tmp.with_suffix(f".s{network.nports}p")
-        text = written.read_text()
-        header = "".join(f"! {line}\n" for line in _ascii(comments).splitlines())
-        written.unlink()
         tmp.write_text(header + text)
     return target
 
