@@ -15,8 +15,7 @@ from wptskin.errors import InputError, UnitError
 from wptskin.units import SI_UNITS, to_si
 
 __all__ = ["Quantity", "Number", "Integer", "Boolean", "Text", "Choice", "Table",
-           "ArrayOfTables",
-           "TableMap", "SchemaError", "dotted"]
+           "ArrayOfTables", "TableMap", "List", "SchemaError", "dotted"]
 
 
 class SchemaError(InputError):
@@ -193,3 +192,24 @@ class TableMap:
             raise SchemaError(f"`{dotted(path)}` must be a table of named tables; got "
                               f"{value!r}.", path)
         return {k: self.item.convert(v, (*path, k)) for k, v in value.items()}
+
+
+@dataclass(frozen=True)
+class List:
+    """A TOML array whose elements are each checked against ``item``.
+
+    ``length``: the exact number of elements required (None: one or more).
+    """
+
+    item: object
+    length: int | None = None
+    required: bool = True
+    default: list | None = None
+
+    def convert(self, value, path):
+        wanted = "one or more" if self.length is None else f"exactly {self.length}"
+        if not isinstance(value, list) or not value or (
+                self.length is not None and len(value) != self.length):
+            raise SchemaError(f"`{dotted(path)}` must be an array of {wanted} values; got "
+                              f"{value!r}.", path)
+        return [self.item.convert(v, (*path, i)) for i, v in enumerate(value)]

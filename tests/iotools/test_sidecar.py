@@ -1,0 +1,92 @@
+import pytest
+
+from wptskin.errors import FileFormatError, InputError, UnitError
+from wptskin.iotools.sidecar import (
+    Conditions,
+    Sidecar,
+    read_sidecar,
+    sidecar_path,
+    write_sidecar,
+)
+
+FULL = """[measurement]
+description = "bench"
+ports = ["drive", "unit 1"]
+capacitors = true
+synthetic = false
+
+[conditions]
+distance = "1.5 cm"
+posture = "C"
+bend_radius = "30 mm"
+object = "metal pipe"
+joint_units = true
+"""
+
+
+def test_reads_every_key(tmp_path):
+    path = tmp_path / "run.toml"
+    path.write_text(FULL)
+    car = read_sidecar(path)
+    assert car.ports == ("drive", "unit 1") and car.capacitors and not car.synthetic
+    c = car.conditions
+    assert c.distance == pytest.approx(0.015, rel=1e-15, abs=0)
+    assert c.bend_radius == pytest.approx(0.03, rel=1e-15, abs=0)
+    assert (c.posture, c.object, c.joint_units) == ("C", "metal pipe", True)
+    assert car.path == str(path)
+
+
+def test_everything_is_optional(tmp_path):
+    path = tmp_path / "empty.toml"
+    path.write_text("")
+    assert read_sidecar(path) == Sidecar(path=str(path))
+
+
+def test_round_trip_and_never_overwrites(tmp_path):
+    car = Sidecar(description="x", ports=("tx", "unit 2"), capacitors=False, synthetic=True,
+                  source="model", conditions=Conditions(0.005, "S", 0.09, "wood", False))
+    path = write_sidecar(tmp_path / "a.toml", car)
+    back = read_sidecar(path)
+    assert back == Sidecar(path=str(path), **{k: getattr(car, k) for k in (
+        "description", "ports", "capacitors", "synthetic", "source", "licence")},
+        conditions=Conditions(pytest.approx(0.005, rel=1e-12, abs=0), "S",
+                              pytest.approx(0.09, rel=1e-12, abs=0), "wood", False))
+    before = path.read_bytes()
+    with pytest.raises(InputError, match="never overwritten"):
+        write_sidecar(path, Sidecar())
+    assert path.read_bytes() == before
+
+
+def test_sidecar_path():
+    assert str(sidecar_path("data/run 1.s2p")) == "data/run 1.toml"
+    assert str(sidecar_path("x.0.5cm.s2p")) == "x.0.5cm.toml"
+
+
+@pytest.mark.parametrize("old, new, error, match, line", [
+    ('distance = "1.5 cm"', 'distanse = "1.5 cm"', InputError,
+     r"`conditions.distanse` is not a known key.*Did you mean `distance`", 8),
+    ('distance = "1.5 cm"', 'distance = "1.5 kg"', UnitError, r"conditions.distance", 8),
+    ('distance = "1.5 cm"', 'distance = 1.5', UnitError, "written as a string", 8),
+    ('distance = "1.5 cm"', 'distance = "-1 cm"', InputError, "positive length", 8),
+    ('posture = "C"', 'posture = "U"', InputError, r"`conditions.posture` must be one of", 9),
+    ('bend_radius = "30 mm"\n', '', InputError, "bend_radius` must be given for a C", 9),
+    ('posture = "C"\n', '', InputError, 'must come with posture = "C" or "S"', 9),
+    ('joint_units = true', 'joint_units = "yes"', InputError, "must be true or false", 12),
+    ('ports = ["drive", "unit 1"]', 'ports = "drive"', InputError, "must be an array", 3),
+])
+def test_errors_name_file_line_and_key(tmp_path, old, new, error, match, line):
+    path = tmp_path / "bad.toml"
+    path.write_text(FULL.replace(old, new))
+    with pytest.raises(error, match=match) as info:
+        read_sidecar(path)
+    assert info.value.path == str(path) and info.value.line == line
+
+
+def test_not_toml_and_missing(tmp_path):
+    path = tmp_path / "bad.toml"
+    path.write_bytes(b"[conditions\n")
+    with pytest.raises(FileFormatError, match="valid TOML") as info:
+        read_sidecar(path)
+    assert info.value.line == 1
+    with pytest.raises(InputError, match="the sidecar file must exist"):
+        read_sidecar(tmp_path / "none.toml")
