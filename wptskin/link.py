@@ -30,6 +30,7 @@ from wptskin.em import (
 )
 from wptskin.em.halfspace import halfspace_impedance
 from wptskin.em.metal import metal_impedance
+from wptskin.errors import InputError
 from wptskin.geometry import Filament
 from wptskin.units import format_quantity
 
@@ -106,11 +107,24 @@ class Link:
         """
         freq = _frequencies(frequency)
         mat = np.repeat(self.external[None], len(freq), axis=0)
+        scale = self._coupling_scales()
+        if np.any(scale != 1.0):
+            mat = mat * scale
         for i, c in enumerate(self.coils):
             measured = self._calibration(i).inductance
             mat[:, i, i] = measured if measured is not None else (
                 self.external[i, i] + internal_inductance(c, freq))
         return mat
+
+    def _coupling_scales(self) -> np.ndarray:
+        """Factors on the TX-RX mutual inductances from the calibration, shape (n, n)."""
+        n = len(self.coils)
+        scale = np.ones((n, n))
+        for i in self.indices("tx"):
+            for j in self.indices("rx"):
+                scale[i, j] = scale[j, i] = (self._calibration(i).coupling_scale
+                                             * self._calibration(j).coupling_scale)
+        return scale
 
     def resistance(self, frequency) -> np.ndarray:
         """AC resistance of each coil at each frequency, calibration applied [ohm], (F, n)."""
@@ -122,6 +136,10 @@ class Link:
             if cal.resistance is not None:
                 r = r * cal.resistance / ac_resistance(c, self.design.frequency)
             out[:, i] = r + cal.extra_resistance
+            if np.any(out[:, i] <= 0):
+                raise InputError(f"the calibrated resistance of {c.name} must stay "
+                                 f"positive; got {out[:, i].min():.4g} ohm with "
+                                 f"extra_resistance {cal.extra_resistance:.4g} ohm.")
         return out
 
     def coil_impedance(self, frequency) -> np.ndarray:
@@ -217,7 +235,14 @@ class Link:
                 parts.append(f"R measured {format_quantity(cal.resistance, 'ohm', 4)} "
                              f"(model {format_quantity(ac_resistance(c, f0), 'ohm', 4)})")
             if cal.extra_resistance:
-                parts.append(f"+{format_quantity(cal.extra_resistance, 'ohm', 4)} in series")
+                sign = "+" if cal.extra_resistance > 0 else ""
+                parts.append(f"{sign}{format_quantity(cal.extra_resistance, 'ohm', 4)} "
+                             "in series")
+            if cal.coupling_scale != 1.0:
+                parts.append(f"k to the {'RX' if self.roles[i] == 'tx' else 'TX'} x "
+                             f"{cal.coupling_scale:.4g}")
+            if cal.source:
+                parts.append(f"({cal.source})")
             notes.append(f"{c.name}: " + ", ".join(parts))
         return tuple(notes)
 
