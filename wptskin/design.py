@@ -140,7 +140,7 @@ class Tuning:
 
 @dataclass(frozen=True)
 class Calibration:
-    """Measured values that replace or correct a coil's model, explicitly.
+    """Measured or fitted values that replace or correct a coil's model, explicitly.
 
     Parameters
     ----------
@@ -150,25 +150,87 @@ class Calibration:
         Measured AC resistance at the design frequency [ohm]; the model's R(f) is scaled
         by measured / model at that frequency.
     extra_resistance : float
-        Resistance added in series (leads, contacts, capacitor ESR) [ohm].
+        Resistance added in series (leads, contacts, capacitor ESR) [ohm]; a fit may
+        make it negative when the model's R is too high (the total must stay positive).
+    coupling_scale : float
+        Factor on the mutual inductances between the TX and the RX coils [1]; the TX's
+        and the RX's factors multiply.
+    source : str or None
+        Where the values come from (a fitted measurement), shown with them.
     """
 
     inductance: float | None = None
     resistance: float | None = None
     extra_resistance: float = 0.0
+    coupling_scale: float = 1.0
+    source: str | None = None
 
     def __post_init__(self) -> None:
         if self.inductance is not None:
             _validate.positive(self.inductance, "inductance", "inductance")
         if self.resistance is not None:
             _validate.positive(self.resistance, "resistance", "resistance")
-        _validate.non_negative(self.extra_resistance, "extra_resistance", "resistance")
+        if not np.isfinite(self.extra_resistance):
+            raise InputError("`extra_resistance` must be a finite resistance [ohm]; got "
+                             f"{self.extra_resistance!r}.")
+        _validate.positive(self.coupling_scale, "coupling_scale", "dimensionless")
 
     @property
     def active(self) -> bool:
         """Whether anything is calibrated."""
         return (self.inductance is not None or self.resistance is not None
-                or self.extra_resistance != 0.0)
+                or self.extra_resistance != 0.0 or self.coupling_scale != 1.0)
+
+
+#: The parameter groups a calibration fit may free (:mod:`wptskin.calibrate`).
+FIT_PARAMETERS = ("extra_resistance", "coupling_scale", "distance_offset", "capacitance",
+                  "inductance")
+
+
+@dataclass(frozen=True)
+class FitRequest:
+    """A measurement the design asks to be calibrated to.
+
+    Parameters
+    ----------
+    measurement : str
+        The Touchstone file (a relative path is relative to the design file).
+    ports : tuple of str
+        The coils on its ports, in order: "tx", "drive" or joint-unit names.
+    parameters : tuple of str
+        Groups out of :data:`FIT_PARAMETERS` to fit.
+    capacitors : bool
+        Whether the measured terminals include the tuning capacitors.
+    band : (float, float) or None
+        Frequencies fitted [Hz]; None: 0.8-1.2 times the design frequency.
+    metal : bool
+        Whether the design's metal objects were present during the measurement.
+    """
+
+    measurement: str
+    ports: tuple
+    parameters: tuple = ("extra_resistance", "coupling_scale", "capacitance")
+    capacitors: bool = True
+    band: tuple | None = None
+    metal: bool = False
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "ports", tuple(self.ports))
+        object.__setattr__(self, "parameters", tuple(self.parameters))
+        bad = [p for p in self.parameters if p not in FIT_PARAMETERS]
+        if bad or not self.parameters:
+            raise InputError(f"`parameters` must be among {list(FIT_PARAMETERS)}; got "
+                             f"{list(self.parameters)}.")
+        if {"coupling_scale", "distance_offset"} <= set(self.parameters):
+            raise InputError("`parameters` must not have both 'coupling_scale' and "
+                             "'distance_offset': they describe the same error; got both.")
+        if self.band is not None:
+            lo = _validate.positive(self.band[0], "band", "frequency")
+            hi = _validate.positive(self.band[1], "band", "frequency")
+            if not lo < hi:
+                raise InputError(f"`band` must be [low, high] with low < high; got "
+                                 f"{list(self.band)} Hz.")
+            object.__setattr__(self, "band", (lo, hi))
 
 
 @dataclass(frozen=True)
@@ -282,6 +344,9 @@ class Design:
         The file the design was read from.
     sha256 : str, optional
         SHA-256 of that file's bytes, for provenance.
+    fit : FitRequest or None, optional
+        A measurement to calibrate the model to before it is used
+        (:func:`wptskin.calibrate.calibrated_design`).
     """
 
     name: str
@@ -299,6 +364,7 @@ class Design:
     metal: tuple = ()
     source: str | None = None
     sha256: str | None = None
+    fit: FitRequest | None = None
 
     def __post_init__(self) -> None:
         _validate.positive(self.frequency, "frequency", "frequency")
@@ -308,6 +374,13 @@ class Design:
         if self.drive_loop is not None and (self.tuning is None or self.tuning.tx == "none"):
             raise InputError("`tuning.tx` must be 'series' or 'parallel' when a drive loop "
                              "drives the TX as a resonator; got no TX capacitor.")
+        if self.fit is not None:
+            units = [u.name for u in self.units]
+            allowed = ["tx", *units] + ["drive"] * (self.drive_loop is not None)
+            if len(set(self.fit.ports)) != len(self.fit.ports) or any(
+                    p not in allowed for p in self.fit.ports):
+                raise InputError(f"`fit.ports` must be distinct names among {allowed}; got "
+                                 f"{list(self.fit.ports)}.")
         unknown = set(self.calibration) - {"tx", "rx"}
         if unknown or not all(isinstance(c, Calibration) for c in self.calibration.values()):
             raise InputError(f"`calibration` must map 'tx' and/or 'rx' to Calibration; got "

@@ -45,7 +45,7 @@ from wptskin.errors import InputError
 
 __all__ = ["OnePortResult", "SeriesResonanceFit", "TwoPortResult", "PointEstimate",
            "one_port", "series_resonance_fit", "two_port", "at_frequency",
-           "zero_crossings", "DESIGN_FREQUENCY"]
+           "zero_crossings", "network_arrays", "DESIGN_FREQUENCY"]
 
 #: The design frequency of the skin [Hz] (the 6.78 MHz ISM band).
 DESIGN_FREQUENCY = 6.78e6
@@ -249,8 +249,14 @@ class PointEstimate:
 # ------------------------------------------------------------------ input
 
 
-def _network_arrays(data, name: str = "data") -> tuple[np.ndarray, np.ndarray]:
-    """Return frequency (F,) [Hz] and z (F, N, N) [ohm] from a Measurement or Network."""
+def network_arrays(data, name: str = "data") -> tuple[np.ndarray, np.ndarray]:
+    """Return frequency (F,) [Hz] and z (F, N, N) [ohm] from a Measurement or Network.
+
+    Raises
+    ------
+    InputError
+        If ``data`` has no ``f`` and ``z`` of matching shapes.
+    """
     net = getattr(data, "network", data)
     if not (hasattr(net, "f") and hasattr(net, "z")):
         raise InputError(f"`{name}` must be a Measurement or an skrf.Network (with `f` "
@@ -358,7 +364,7 @@ def one_port(data, port: int = 0) -> OnePortResult:
     >>> [round(float(x) * 1e6, 12) for x in res.inductance]
     [2.8, 2.8]
     """
-    freq, z = _network_arrays(data)
+    freq, z = network_arrays(data)
     n = z.shape[1]
     if isinstance(port, bool) or not isinstance(port, (int, np.integer)) \
             or not 0 <= port < n:
@@ -518,7 +524,7 @@ def two_port(data, *, capacitance=None, window=0.1) -> TwoPortResult:
     K = (2 R11 R22 - Re(Z12 Z21)) / abs(Z12 Z21) <= 1. For a passive reciprocal network
     the efficiency equals the maximum available gain (scikit-rf's ``Network.max_gain``).
     """
-    freq, z = _network_arrays(data)
+    freq, z = network_arrays(data)
     if z.shape[1] != 2:
         raise InputError(f"`data` must be a two-port network; got {z.shape[1]} port(s).")
     caps = _capacitances(capacitance, data, window)

@@ -41,7 +41,11 @@ Optional: ``design.description``; ``tx``/``rx`` ``corner_radius`` and ``lead_gap
 ``rx_capacitance``, ``tx_self_capacitance``, ``e_series``); ``[load]`` (``resistance``,
 the AC load of every RX); ``[drive_loop]`` (a square winding like ``[rx]`` plus
 ``position`` along the body and ``distance`` above the TX); ``[calibration.tx]`` and
-``[calibration.rx]`` (measured ``inductance``, ``resistance``, ``extra_resistance``).
+``[calibration.rx]`` (measured ``inductance``, ``resistance``, ``extra_resistance``,
+``coupling_scale``); ``[calibration.fit]`` (a Touchstone ``measurement`` to fit the model
+to before use, relative to the design file: its ``ports``, the ``parameters`` to fit,
+whether ``capacitors`` are in the measured terminals, the ``band`` and whether the
+design's ``metal`` was present; see :mod:`wptskin.calibrate`).
 Later versions add tables for metal, posture and measurements; ``schema_version`` says
 which version a file was written for.
 
@@ -55,22 +59,24 @@ from __future__ import annotations
 import hashlib
 import os
 import re
-import tomllib
 
 from wptskin.design import (
     COMPENSATIONS,
+    FIT_PARAMETERS,
     METAL_KINDS,
     Calibration,
     Design,
     DriveLoop,
+    FitRequest,
     JointUnit,
     Metal,
     Tuning,
     Winding,
 )
-from wptskin.errors import FileFormatError, InputError
+from wptskin.errors import InputError
 from wptskin.geometry import WINDINGS, Conductor, conductor
 from wptskin.iotools import _schema as s
+from wptskin.iotools._toml_file import convert, parse_toml, read_bytes
 from wptskin.iotools._toml_lines import KeyLines
 
 __all__ = ["read_design", "parse_design", "SCHEMA_VERSION", "DESIGN_SCHEMA"]
@@ -131,11 +137,19 @@ DESIGN_SCHEMA = s.Table({
                                             required=False)},
                       required=False),
     "load": s.Table({"resistance": s.Quantity("resistance")}, required=False),
-    "calibration": s.Table({side: s.Table({
+    "calibration": s.Table({**{side: s.Table({
         "inductance": s.Quantity("inductance", required=False),
         "resistance": s.Quantity("resistance", required=False),
-        "extra_resistance": s.Quantity("resistance", default="0 ohm")}, required=False)
-        for side in ("tx", "rx")}, required=False),
+        "extra_resistance": s.Quantity("resistance", default="0 ohm"),
+        "coupling_scale": s.Number(default=1.0)}, required=False)
+        for side in ("tx", "rx")},
+        "fit": s.Table({"measurement": s.Text(), "ports": s.List(s.Text()),
+                        "parameters": s.List(s.Choice(FIT_PARAMETERS),
+                                             default=list(FitRequest.parameters)),
+                        "capacitors": s.Boolean(default=True),
+                        "band": s.List(s.Quantity("frequency"), length=2, required=False),
+                        "metal": s.Boolean(default=False)}, required=False)},
+        required=False),
 })
 
 
@@ -162,22 +176,8 @@ def read_design(source) -> Design:
     FileFormatError
         If the file is not UTF-8 TOML.
     """
-    if hasattr(source, "read"):
-        data, path = source.read(), getattr(source, "name", "<stream>")
-    else:
-        path = os.fspath(source)
-        try:
-            with open(path, "rb") as handle:
-                data = handle.read()
-        except FileNotFoundError as err:
-            raise InputError("the design file must exist; got a path to nothing.",
-                             path=path) from err
-        except OSError as err:
-            raise InputError(f"the design file must be readable; got {err.strerror}.",
-                             path=path) from err
-    if isinstance(data, str):
-        data = data.encode("utf-8")
-    return parse_design(data, path=str(path))
+    data, path = read_bytes(source, "the design file")
+    return parse_design(data, path=path)
 
 
 def parse_design(data: bytes | str, path: str = "<string>") -> Design:
@@ -191,36 +191,16 @@ def parse_design(data: bytes | str, path: str = "<string>") -> Design:
     wptskin.errors.InputError: <string>: the file must have the keys `body`, `tx`, `rx`, ...
     """
     raw = data.encode("utf-8") if isinstance(data, str) else data
-    text = _decode(raw, path)
-    try:
-        doc = tomllib.loads(text)
-    except tomllib.TOMLDecodeError as err:
-        match = re.search(r"\(at line (\d+), column (\d+)\)", str(err))
-        line = int(match.group(1)) if match else None
-        raise FileFormatError(f"the file must be valid TOML; got a syntax error: {err}.",
-                              path=path, line=line) from err
-    lines = KeyLines(text)
+    doc, lines = parse_toml(raw, path)
     version = doc.get("schema_version")
     if isinstance(version, int) and not isinstance(version, bool) and not (
             1 <= version <= SCHEMA_VERSION):
         raise InputError(f"`schema_version` must be between 1 and {SCHEMA_VERSION} (the "
                          f"versions this wptskin reads); got {version}.", path=path,
                          line=lines.line(("schema_version",)))
-    try:
-        values = DESIGN_SCHEMA.convert(doc, ())
-        return _build(values, lines, path, hashlib.sha256(raw).hexdigest())
-    except s.SchemaError as err:
-        raise err.kind(err.message, path=path, line=lines.line(err.key_path)) from err
-
-
-def _decode(raw: bytes, path: str) -> str:
-    try:
-        return raw.decode("utf-8")
-    except UnicodeDecodeError as err:
-        line = raw[: err.start].count(b"\n") + 1
-        raise FileFormatError("the file must be UTF-8 text (TOML requires it); got byte "
-                              f"0x{raw[err.start]:02x} that is not.", path=path,
-                              line=line) from err
+    sha256 = hashlib.sha256(raw).hexdigest()
+    return convert(DESIGN_SCHEMA, doc, lines, path,
+                   lambda values: _build(values, lines, path, sha256))
 
 
 def _build(v: dict, lines: KeyLines, path: str, sha256: str) -> Design:
@@ -262,10 +242,22 @@ def _build(v: dict, lines: KeyLines, path: str, sha256: str) -> Design:
                                          t["rx_capacitance"], t["tx_self_capacitance"],
                                          t["e_series"]),
                           ("tuning",))
+    cal = v["calibration"] or {}
     calibration = {
         side: _located(lambda c=c: Calibration(c["inductance"], c["resistance"],
-                                               c["extra_resistance"]), ("calibration", side))
-        for side, c in (v["calibration"] or {}).items() if c is not None}
+                                               c["extra_resistance"], c["coupling_scale"]),
+                       ("calibration", side))
+        for side, c in cal.items() if c is not None and side != "fit"}
+    fit = None
+    if cal.get("fit") is not None:
+        req = cal["fit"]
+        measurement = req["measurement"]
+        if not os.path.isabs(measurement) and path not in ("<string>", "<stream>"):
+            measurement = os.path.join(os.path.dirname(os.path.abspath(path)), measurement)
+        fit = _located(lambda: FitRequest(measurement, req["ports"], req["parameters"],
+                                          req["capacitors"], req["band"] and tuple(req["band"]),
+                                          req["metal"]), ("calibration", "fit"))
+    keys["fit.ports"] = ("calibration", "fit", "ports")
     load = None if v["load"] is None else v["load"]["resistance"]
     drive = None
     if v["drive_loop"] is not None:
@@ -279,7 +271,7 @@ def _build(v: dict, lines: KeyLines, path: str, sha256: str) -> Design:
                   for i, m in enumerate(v["metal"] or []))
     return _located(lambda: Design(d["name"], d["frequency"], v["body"]["length"], tx, rx,
                                    units, distance, d["description"], tuning, load,
-                                   calibration, drive, metal, path, sha256),
+                                   calibration, drive, metal, path, sha256, fit),
                     ("units",), keys)
 
 
