@@ -22,10 +22,15 @@ ALLOWED = {
     "bending": {"leaves", "geometry", "em", "circuit", "design", "link", "posture"},
     "environment": {"leaves", "geometry", "em", "circuit", "design", "link"},
     "extract": {"leaves", "iotools", "circuit"},
+    "ports": {"leaves", "link"},
+    "calibrate": {"leaves", "design", "extract", "iotools", "link", "ports"},
+    "synthetic": {"leaves", "bending", "design", "iotools", "link", "ports"},
+    "ingest": {"leaves", "extract", "iotools"},
     "report": {"leaves", "geometry", "em", "circuit", "design", "link", "posture",
-               "bending"},
+               "bending", "extract"},
     "cli": {"leaves", "iotools", "report", "design", "link", "circuit", "posture",
-            "bending", "environment"},
+            "bending", "environment", "calibrate", "extract", "ingest", "ports",
+            "synthetic"},
 }
 LEAVES = {"units", "errors", "_validate", "constants", "__init__"}
 

@@ -10,11 +10,26 @@ import argparse
 import json
 import os
 import sys
+import types
 
 import wptskin
 from wptskin.errors import InputError, WptskinError
 
 __all__ = ["main"]
+
+
+def _read(args):
+    """The design of ``args.design``, calibrated if its file asks; notes kept on ``args``."""
+    from wptskin.calibrate import calibrated_design
+    from wptskin.iotools import read_design
+
+    design, fit = calibrated_design(read_design(args.design))
+    if fit is not None:
+        args.calibration = {"source": fit.source, "ports": list(fit.ports),
+                            "values": fit.values, "errors": fit.errors,
+                            "residual_before": fit.residual_before,
+                            "residual_after": fit.residual_after, "notes": list(fit.notes)}
+    return design
 
 
 def _check(args) -> dict:
@@ -26,20 +41,18 @@ def _check(args) -> dict:
 
 
 def _geometry(args) -> dict:
-    from wptskin.iotools import read_design
     from wptskin.report.geometry_figure import geometry_figure, save_figure
 
-    design = read_design(args.design)
+    design = _read(args)
     path = save_figure(geometry_figure(design), args.output, dpi=args.dpi)
     return {"text": f"wrote {path}", "json": {"design": design.name, "output": str(path)}}
 
 
 def _inductance(args) -> dict:
-    from wptskin.iotools import read_design
     from wptskin.link import coil_parameters
     from wptskin.report.tables import inductance_table
 
-    design = read_design(args.design)
+    design = _read(args)
     table = inductance_table(coil_parameters(design, args.frequency), design)
     return {"text": table.to_text(), "json": table.to_json()}
 
@@ -47,12 +60,11 @@ def _inductance(args) -> dict:
 def _link(args) -> dict:
     import numpy as np
 
-    from wptskin.iotools import read_design
     from wptskin.iotools.export import spice_subcircuit, write_spice, write_touchstone
     from wptskin.link import Link, link_summary
     from wptskin.report.tables import link_table
 
-    design = read_design(args.design)
+    design = _read(args)
     link = Link.from_design(design)
     summary = link_summary(design, link)
     table = link_table(summary, design)
@@ -83,12 +95,11 @@ def _posture(args) -> dict:
     import numpy as np
 
     from wptskin import bending
-    from wptskin.iotools import read_design
     from wptskin.report import posture_figures
     from wptskin.report.geometry_figure import save_figure
     from wptskin.report.tables import study_table
 
-    design = read_design(args.design)
+    design = _read(args)
     place = {"placement": args.placement, "side_offset": args.side_offset}
     if args.study == "fitting":  # the arc model against the serpenoid; no coils involved
         from wptskin.posture import fitting_study
@@ -151,10 +162,9 @@ def _posture(args) -> dict:
 def _metal(args) -> dict:
     from wptskin import environment
     from wptskin.environment import metal_effects
-    from wptskin.iotools import read_design
     from wptskin.report.tables import Row, Table, metal_table
 
-    design = read_design(args.design)
+    design = _read(args)
     if not design.metal:
         raise InputError("the design must have [[metal]] objects for `wptskin metal`; got "
                          "none.", path=design.source)
@@ -183,11 +193,10 @@ def _metal(args) -> dict:
 
 
 def _field(args) -> dict:
-    from wptskin.iotools import read_design
     from wptskin.report.field_figure import field_figure, field_maps
     from wptskin.report.geometry_figure import save_figure
 
-    design = read_design(args.design)
+    design = _read(args)
     path = save_figure(field_figure(design, args.current), args.output, dpi=args.dpi)
     at_rx = field_maps(design, args.current, resolution=3)["rx_centres"]
     lines = [f"wrote {path}"] + [f"|B| at the centre of RX {u.name}: {b * 1e6:.4g} uT"
@@ -197,6 +206,117 @@ def _field(args) -> dict:
                      "field_at_rx_centres": dict(zip([u.name for u in design.units],
                                                      at_rx.tolist(), strict=True)),
                      "units": {"current": "A", "field_at_rx_centres": "T"}}}
+
+
+def _ingest(args) -> dict:
+    from pathlib import Path
+
+    from wptskin.ingest import (
+        SPECTRUM_COLUMNS,
+        SUMMARY_COLUMNS,
+        experiment_groups,
+        ingest,
+        spectrum_rows,
+        summary_rows,
+    )
+    from wptskin.iotools.results import write_csv
+    from wptskin.report.geometry_figure import save_figure
+    from wptskin.report.measurement_figures import experiment_figure, spectra_figure
+    from wptskin.report.measurement_tables import experiment_table, file_lines
+
+    files = ingest(args.files, args.frequency, progress=not args.json)
+    rows = summary_rows(files)
+    out = Path(args.output)
+    written = [write_csv(out / "measurements.csv", rows, SUMMARY_COLUMNS),
+               write_csv(out / "spectra.csv", spectrum_rows(files), SPECTRUM_COLUMNS)]
+    text = [f"{len(files)} files at {args.frequency / 1e6:g} MHz", "", file_lines(rows)]
+    data = {"files": rows, "experiments": {}}
+    for group, members in experiment_groups(rows).items():
+        table = experiment_table(group, members)
+        text += ["", table.to_text()]
+        data["experiments"][group] = table.to_json()
+        written.append(save_figure(experiment_figure(group, members),
+                                   out / f"experiment_{group}.png"))
+    if any(hasattr(f.result, "efficiency") for f in files):
+        written.append(save_figure(spectra_figure(files), out / "spectra.png"))
+    warned = [(f.path, w) for f in files for w in f.warnings]
+    text += [""] + [f"warning: {Path(p).name}: {w}" for p, w in warned]
+    text += [f"wrote {p}" for p in written]
+    data["written"] = [str(p) for p in written]
+    return {"text": "\n".join(text), "json": data}
+
+
+def _calibrate(args) -> dict:
+    import numpy as np
+
+    from wptskin.calibrate import fit_calibration
+    from wptskin.extract import at_frequency, two_port
+    from wptskin.iotools import read_design, read_touchstone
+    from wptskin.iotools.sidecar import read_sidecar, sidecar_path
+    from wptskin.link import Link
+    from wptskin.ports import port_impedance
+    from wptskin.report.geometry_figure import save_figure
+    from wptskin.report.measurement_figures import overlay_figure
+    from wptskin.synthetic import experiment_ports
+
+    design = read_design(args.design)
+    measurement = read_touchstone(args.measurement)
+    tags = sidecar_path(args.measurement)
+    sidecar = read_sidecar(tags) if tags.exists() else None
+    ports = args.ports or (sidecar.ports if sidecar and sidecar.ports else None)
+    if ports is None:
+        ports = experiment_ports(design)[: measurement.network.nports]
+    capacitors = False if args.bare else (sidecar.capacitors if sidecar else True)
+    link = Link.from_design(design, bodies=design.bodies() if args.metal else ())
+    name = os.path.basename(args.measurement)
+    lines = [f"{design.name} against {name}, ports {', '.join(ports)}"
+             + (" (SYNTHETIC DATA)" if sidecar and sidecar.synthetic else "")]
+    data = {"design": design.name, "measurement": name, "ports": list(ports)}
+    band = None if args.band is None else tuple(args.band)
+    freq = measurement.frequency
+    models = {"model": port_impedance(link, freq, ports, capacitors)}
+    if args.fit != "none":
+        fit = fit_calibration(link, measurement, ports, args.fit.split(","), capacitors,
+                              band, source=name)
+        lines += [f"  {n}" for n in fit.notes]
+        models["calibrated"] = port_impedance(fit.link, freq, ports, capacitors)
+        data.update(values=fit.values, errors=fit.errors, initial=fit.initial,
+                    residual_before=fit.residual_before, residual_after=fit.residual_after,
+                    at_bound=list(fit.at_bound))
+    if measurement.network.nports == 2:
+        f0 = design.frequency
+        measured = at_frequency(two_port(measurement), f0)
+        lines.append(f"maximum efficiency at {f0 / 1e6:g} MHz: measured "
+                     f"{100 * measured['efficiency']:.2f} +- "
+                     f"{100 * measured.errors['efficiency']:.2f} %")
+        data["efficiency"] = {"measured": measured["efficiency"]}
+        for label, z in models.items():
+            result = two_port(types.SimpleNamespace(f=freq, z=z))
+            eta = float(np.interp(f0, freq, result.efficiency))
+            lines[-1] += f", {label} {100 * eta:.2f} %"
+            data["efficiency"][label] = eta
+    if args.output:
+        path = save_figure(overlay_figure(freq, measurement.network.z, models,
+                                          title=lines[0], design_frequency=design.frequency),
+                           args.output)
+        lines.append(f"wrote {path}")
+        data["output"] = str(path)
+    return {"text": "\n".join(lines), "json": data}
+
+
+def _synthesize(args) -> dict:
+    from wptskin.iotools import read_design
+    from wptskin.synthetic import SYNTHETIC_NOISE, paper_experiments, write_synthetic
+
+    design = read_design(args.design)
+    experiments = [e for e in paper_experiments(design)
+                   if args.experiment is None or e.group in args.experiment]
+    noise = SYNTHETIC_NOISE if args.noise is None else args.noise
+    written = write_synthetic(design, args.output, experiments, noise=noise,
+                              progress=not args.json)
+    return {"text": "\n".join(f"wrote {p} (SYNTHETIC)" for p in written),
+            "json": {"design": design.name, "written": [str(p) for p in written],
+                     "synthetic": True}}
 
 
 def _quantity(dimension: str, option: str):
@@ -304,6 +424,51 @@ def _parser() -> argparse.ArgumentParser:
                      "plane.", figure=True)
     field.add_argument("--current", type=_quantity("current", "--current"), default=1.0,
                        help="TX current amplitude, e.g. '1 A' (default 1 A)")
+    ingest = commands.add_parser(
+        "ingest", help="tabulate and plot a batch of measurements",
+        description="Read Touchstone files (with their sidecar TOML tags), extract L, k, Q "
+        "and the maximum efficiency, and write a tidy CSV (one row per file), the spectra "
+        "(one row per file and frequency) and figures of the paper's experiments that the "
+        "tags show (efficiency against distance, bending radius, objects).")
+    ingest.add_argument("files", nargs="+", help="Touchstone files (.s1p, .s2p)")
+    ingest.add_argument("-o", "--output", required=True, help="output folder")
+    ingest.add_argument("--frequency", type=_quantity("frequency", "--frequency"),
+                        default=6.78e6, help="design frequency (default 6.78 MHz)")
+    ingest.add_argument("--json", action="store_true", help="print the results as JSON (SI)")
+    ingest.set_defaults(run=_ingest)
+    calibrate = _command(commands, "calibrate", _calibrate,
+                         "compare the model with a measurement and fit it",
+                         "Fit the model's free parameters (extra series resistance per "
+                         "coil, a k scale or a distance offset, tuning capacitances) to a "
+                         "measured Touchstone file, print the fitted values with their "
+                         "errors and the residuals, and draw model against measurement.")
+    calibrate.add_argument("measurement", help="Touchstone file (.s1p or .s2p)")
+    calibrate.add_argument("--ports", nargs="+", metavar="PORT",
+                           help="the coils on the ports: tx, drive or unit names (default: "
+                           "the sidecar's, else drive and the first unit)")
+    calibrate.add_argument("--fit", default="extra_resistance,coupling_scale,capacitance",
+                           help="comma-separated parameter groups: extra_resistance, "
+                           "coupling_scale, distance_offset, capacitance, inductance; "
+                           "'none' to compare only")
+    calibrate.add_argument("--band", nargs=2, type=_quantity("frequency", "--band"),
+                           metavar=("LOW", "HIGH"),
+                           help="frequencies fitted (default 0.8-1.2 x design frequency)")
+    calibrate.add_argument("--bare", action="store_true",
+                           help="the measured terminals exclude the tuning capacitors")
+    calibrate.add_argument("--metal", action="store_true",
+                           help="the design's metal objects were present")
+    calibrate.add_argument("-o", "--output", help="draw model against measurement (.png)")
+    synthesize = _command(commands, "synthesize", _synthesize,
+                          "write synthetic measurements of the paper's experiments",
+                          "Generate two-port Touchstone files (with sidecars marked "
+                          "synthetic) from the model for the paper's experiments: distance "
+                          "0.5-2 cm with and without joint units, C and S bends, objects.")
+    synthesize.add_argument("-o", "--output", required=True, help="output folder")
+    synthesize.add_argument("--experiment", nargs="+",
+                            choices=("distance", "bending", "objects"),
+                            help="only these experiments (default: all)")
+    synthesize.add_argument("--noise", type=float, default=None,
+                            help="VNA trace noise on S (default 2e-4, -74 dB)")
     return parser
 
 
@@ -318,6 +483,13 @@ def main(argv: list[str] | None = None) -> int:
             raise
         print(f"wptskin: error: {err}", file=sys.stderr)
         return 1
+    calibration = getattr(args, "calibration", None)
+    if calibration is not None:  # every output of a calibrated design says so, first
+        result["text"] = (f"CALIBRATED: the model is fitted to {calibration['source']} "
+                          f"(ports {', '.join(calibration['ports'])}) as the design file "
+                          "asks:\n" + "".join(f"  {n}\n" for n in calibration["notes"])
+                          + "\n" + result["text"])
+        result["json"] = {"calibration": calibration, **result["json"]}
     try:
         print(json.dumps(result["json"], indent=2) if args.json else result["text"])
         sys.stdout.flush()

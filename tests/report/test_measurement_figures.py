@@ -1,0 +1,100 @@
+import math
+
+import matplotlib
+import numpy as np
+import pytest
+
+from wptskin.errors import InputError
+from wptskin.report.measurement_figures import (
+    experiment_figure,
+    overlay_figure,
+    spectra_figure,
+)
+
+matplotlib.use("Agg")
+
+F = np.linspace(6e6, 7.5e6, 41)
+
+
+def pair(scale=1.0):
+    w = 2 * np.pi * F
+    z = np.zeros((F.size, 2, 2), complex)
+    z[:, 0, 0] = 1.3 + 1j * (w * 2.8e-6 - 1 / (w * 197e-12))
+    z[:, 1, 1] = 0.45 + 1j * (w * 1.6e-6 - 1 / (w * 344e-12))
+    z[:, 0, 1] = z[:, 1, 0] = 1j * w * 0.15e-6 * scale
+    return z
+
+
+def test_overlay_two_port_draws_every_element_and_the_efficiency():
+    measured = pair()
+    measured[3, 0, 0] = -1 + 0j  # a non-passive point: masked, drawn as a cross
+    fig = overlay_figure(F, measured, {"model": pair(1.1), "calibrated": pair()}, "t")
+    axes = fig.axes
+    assert [a.get_title(loc="left") for a in axes] == [
+        "(a) Z11", "(b) Z22", "(c) Z21", "(d) maximum efficiency"]
+    for ax in axes[:3]:  # R and X measured, R and X for each model
+        labels = [line.get_label() for line in ax.get_lines() if not line.get_label(
+        ).startswith("_")]
+        assert labels == ["R measured", "X measured", "R model", "X model",
+                          "R calibrated", "X calibrated"]
+    eta = {line.get_label(): line for line in axes[3].get_lines()}
+    assert set(eta) >= {"measured", "masked (unphysical)", "model", "calibrated"}
+    measured_eta = eta["measured"].get_ydata()
+    assert math.isnan(measured_eta[3]) and np.all(measured_eta[4:] > 0)
+    assert np.all(eta["calibrated"].get_ydata() <= 100)
+    assert fig.get_suptitle() == "t"
+
+
+def test_overlay_one_port():
+    z = pair()[:, :1, :1]
+    fig = overlay_figure(F, z, {"model": z * 1.01})
+    assert [a.get_title(loc="left") for a in fig.axes] == ["(a) Z11", "(b) Q = X / R"]
+
+
+def row(**kw):
+    base = {"file": "x.s2p", "synthetic": False, "distance": 0.01, "posture": "straight",
+            "bend_radius": math.nan, "object": "none", "joint_units": False,
+            "efficiency": 0.7, "efficiency_error": 0.002}
+    return {**base, **kw}
+
+
+def test_experiment_figures():
+    rows = [row(distance=d, efficiency=0.8 - 5 * d, joint_units=u)
+            for d in (0.005, 0.01, 0.02) for u in (False, True)]
+    fig = experiment_figure("distance", rows)
+    ax = fig.axes[0]
+    assert ax.get_xlabel() == "TX-RX distance [cm]"
+    assert [t.get_text() for t in ax.get_legend().get_texts()] == [
+        "without joint units", "with joint units"]
+    means = [line for line in ax.get_lines() if line.get_linestyle() == "-"]
+    assert np.allclose(means[0].get_xdata(), [0.5, 1, 2])
+    assert np.allclose(means[0].get_ydata(), [77.5, 75, 70])
+
+    rows = [row(), *(row(posture=s, bend_radius=r, efficiency=0.6 + r, synthetic=True)
+                     for s in "CS" for r in (0.03, 0.06))]
+    ax = experiment_figure("bending", rows).axes[0]
+    assert ax.get_lines()[0].get_ydata()[0] == pytest.approx(70)  # straight reference
+    assert "SYNTHETIC" in ax.get_title(loc="right")
+
+    rows = [row(), row(object="wood", efficiency=0.69), row(object="metal pipe",
+                                                              efficiency=0.566)]
+    ax = experiment_figure("objects", rows).axes[0]
+    assert [p.get_height() for p in ax.patches] == pytest.approx([70, 69, 56.6])
+    assert [t.get_text() for t in ax.texts] == ["70.0 %", "69.0 %\n(-1.0)",
+                                                 "56.6 %\n(-13.4)"]
+    with pytest.raises(InputError, match="`group` must be one of"):
+        experiment_figure("speed", rows)
+
+
+def test_spectra_figure_skips_one_ports():
+    from types import SimpleNamespace
+
+    from wptskin.extract import one_port, two_port
+
+    files = [SimpleNamespace(path="a.s2p", result=two_port(SimpleNamespace(f=F, z=pair()))),
+             SimpleNamespace(path="b.s1p", result=one_port(SimpleNamespace(
+                 f=F, z=pair()[:, :1, :1])))]
+    fig = spectra_figure(files)
+    eta, k = fig.axes
+    assert len(eta.get_lines()) == 1 and eta.get_lines()[0].get_label() == "a"
+    assert np.all(k.get_lines()[0].get_ydata() > 0)

@@ -1,0 +1,140 @@
+"""Batch ingest: tags, tidy rows, the paper's experiment groups, the CLI's files."""
+
+import csv
+import math
+import shutil
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from wptskin.cli import main
+from wptskin.errors import InputError
+from wptskin.ingest import (
+    SPECTRUM_COLUMNS,
+    SUMMARY_COLUMNS,
+    experiment_groups,
+    ingest,
+    spectrum_rows,
+    summary_rows,
+)
+from wptskin.iotools.export import write_touchstone
+
+ROOT = Path(__file__).parents[1]
+SHIPPED = sorted((ROOT / "measurements" / "synthetic").glob("*.s2p"))
+REAL = ROOT / "measurements" / "wpt-tools_sample.s2p"
+
+
+@pytest.fixture(scope="module")
+def rows():
+    return summary_rows(ingest(SHIPPED))
+
+
+def by_name(rows, name):
+    return next(r for r in rows if Path(r["file"]).stem == name)
+
+
+def test_rows_carry_tags_and_values(rows):
+    assert len(rows) == 19 and all(set(r) == set(SUMMARY_COLUMNS) for r in rows)
+    r = by_name(rows, "bending_C_6cm")
+    assert (r["posture"], r["bend_radius"], r["object"], r["joint_units"]) == (
+        "C", 0.06, "none", False)
+    assert r["synthetic"] and r["ports"] == "drive / unit 1"
+    assert r["frequency"] == 6.78e6 and r["points"] == 101 and r["masked_points"] == 0
+    for r in rows:
+        assert 0.3 < r["efficiency"] < 0.9
+        # 2e-4 noise on S: the local fit's standard error is a fraction of a point
+        assert 0 < r["efficiency_error"] < 0.005
+        # both ports see the TX resonator through the drive loop: no coil L, Q or k
+        assert all(math.isnan(r[key]) for key in ("l1", "l2", "q1", "q2", "k"))
+        assert r["load_real"] > 0
+
+
+def test_experiment_groups(rows):
+    groups = experiment_groups(rows)
+    assert set(groups) == {"distance", "bending", "objects"}
+    distances = sorted({r["distance"] for r in groups["distance"]})
+    assert distances == [0.005, 0.01, 0.015, 0.02]
+    bending = groups["bending"]
+    straight = [r for r in bending if r["posture"] == "straight"]
+    # references: the straight body at 1 cm without units (three files share it)
+    assert len(straight) == 3 and all(r["joint_units"] is False for r in straight)
+    assert len(bending) == 3 + 6
+    objects = groups["objects"]
+    assert {r["object"] for r in objects} == {"none", "wood", "water bottle", "metal pipe"}
+    pipe = by_name(rows, "object_metal_pipe")["efficiency"]
+    none = np.mean([r["efficiency"] for r in objects if r["object"] == "none"])
+    assert none - pipe > 0.05
+
+
+def test_untagged_file_and_no_groups():
+    (item,) = ingest([REAL])
+    (row,) = summary_rows([item])
+    assert item.sidecar.path is None and math.isnan(row["distance"])
+    assert row["posture"] is None and not row["synthetic"]
+    # the real pair (manifest: |k| ~ 0.022 at 6.78 MHz)
+    assert 0.015 < abs(row["k"]) < 0.03
+    assert experiment_groups([row]) == {}
+    spectra = spectrum_rows([item])
+    assert len(spectra) == item.result.frequency.size
+    assert all(set(s) == set(SPECTRUM_COLUMNS) for s in spectra)
+    assert sum(s["masked"] for s in spectra) == int(np.count_nonzero(item.result.masked))
+
+
+def test_bad_batches(tmp_path):
+    with pytest.raises(InputError, match="at least one Touchstone file"):
+        ingest([])
+    f = np.array([6e6, 7e6])
+    z = np.repeat((np.eye(3) * (1 + 10j) + 0.1j)[None], 2, axis=0)
+    three = write_touchstone(tmp_path / "three.s3p", f, z)
+    with pytest.raises(InputError, match="one- or two-port measurement; got 3"):
+        ingest([three])
+    copy = tmp_path / "pair.s2p"
+    shutil.copy(SHIPPED[0], copy)
+    (tmp_path / "pair.toml").write_text('[measurement]\nports = ["tx"]\n')
+    with pytest.raises(InputError, match="must name the file's 2 port") as info:
+        ingest([copy])
+    assert info.value.path == str(tmp_path / "pair.toml")
+
+
+def test_cli_writes_tidy_tables_and_figures(tmp_path, capsys):
+    files = [str(p) for p in SHIPPED if "distance" in p.name or "object_none" in p.name]
+    assert main(["ingest", *files, "-o", str(tmp_path)]) == 0
+    out = capsys.readouterr().out
+    assert "efficiency against the TX-RX distance (SYNTHETIC DATA)" in out
+    assert "with joint units" in out and "without joint units" in out
+    names = sorted(p.name for p in tmp_path.iterdir())
+    assert names == ["experiment_distance.png", "measurements.csv", "spectra.csv",
+                     "spectra.png"]
+    with open(tmp_path / "measurements.csv", newline="") as handle:
+        table = list(csv.DictReader(handle))
+    assert len(table) == len(files)
+    assert {"distance_m", "efficiency", "l2_H", "load_real_ohm"} <= set(table[0])
+    assert float(table[0]["efficiency"]) == pytest.approx(
+        summary_rows(ingest([files[0]]))[0]["efficiency"], rel=1e-15, abs=0)
+    with open(tmp_path / "spectra.csv", newline="") as handle:
+        assert sum(1 for _ in handle) == 1 + 101 * len(files)
+
+
+def test_coil_ports_give_the_coils_l_k_and_q(tmp_path):
+    # A TX/RX measurement with the series capacitors inside the terminals: the fitted
+    # capacitance comes out of L and Q, leaving the coils' own values (model: exact).
+    from wptskin.iotools import read_design
+    from wptskin.iotools.sidecar import Sidecar, write_sidecar
+    from wptskin.link import Link, coil_parameters
+    from wptskin.ports import port_impedance
+
+    design = read_design(ROOT / "coil_designs" / "kanada2025.toml")
+    link = Link.from_design(design)
+    f = np.linspace(5.5e6, 8e6, 101)
+    write_touchstone(tmp_path / "pair.s2p", f, port_impedance(link, f, ["tx", "unit 1"]))
+    write_sidecar(tmp_path / "pair.toml", Sidecar(ports=("tx", "unit 1")))
+    (row,) = summary_rows(ingest([tmp_path / "pair.s2p"]))
+    params = coil_parameters(design)
+    # the series-resonance fit takes L constant over the band, but the wires' internal
+    # inductance makes L_TX fall by 0.16 % from 5.5 to 8 MHz: the fitted C absorbs
+    # part of it and leaves L 0.2 % low. 3e-3 covers that bias, k and Q follow.
+    assert row["l1"] == pytest.approx(params.inductance[0, 0], rel=3e-3, abs=0)
+    assert row["l2"] == pytest.approx(params.inductance[1, 1], rel=3e-3, abs=0)
+    assert row["k"] == pytest.approx(params.coupling[0, 1], rel=3e-3, abs=0)
+    assert row["q2"] == pytest.approx(params.quality_factor[1], rel=5e-3, abs=0)

@@ -1,0 +1,120 @@
+"""Tables of ingested measurements: one line per file, and the paper's experiments.
+
+Examples
+--------
+>>> rows = [{"file": "a.s2p", "distance": 0.01, "joint_units": False, "efficiency": 0.6,
+...          "efficiency_error": 0.001, "posture": "straight", "bend_radius": float("nan"),
+...          "object": "none", "synthetic": False},
+...         {"file": "b.s2p", "distance": 0.02, "joint_units": False, "efficiency": 0.4,
+...          "efficiency_error": 0.001, "posture": "straight", "bend_radius": float("nan"),
+...          "object": "none", "synthetic": False}]
+>>> print(experiment_table("distance", rows).to_text())
+efficiency against the TX-RX distance
+<BLANKLINE>
+<BLANKLINE>
+quantity             1 cm  2 cm
+-------------------  ----  ----
+without joint units  60 %  40 %
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+
+from wptskin.report.measurement_figures import EXPERIMENT_TITLES
+from wptskin.report.tables import Row, Table
+
+__all__ = ["file_lines", "experiment_table"]
+
+
+def _text(value, scale=1.0, digits=4, suffix="") -> str:
+    if value is None:
+        return "-"
+    if isinstance(value, bool):
+        return "yes" if value else "no"
+    if isinstance(value, str):
+        return value
+    if math.isnan(value):
+        return "-"
+    return f"{value * scale:.{digits}g}{suffix}"
+
+
+def file_lines(rows) -> str:
+    """The summary rows as aligned text, one line per file, in display units."""
+    head = ["file", "tags", "f [MHz]", "L1 [uH]", "L2 [uH]", "k", "Q1", "Q2",
+            "max eff [%]", "+-", "masked"]
+    cells = [head]
+    for r in rows:
+        tags = [t for t in (
+            "synthetic" if r["synthetic"] else "",
+            "" if math.isnan(r["distance"]) else f"d {100 * r['distance']:g} cm",
+            "" if r["posture"] in (None, "straight") else
+            f"{r['posture']} {100 * r['bend_radius']:g} cm",
+            "" if r["object"] in (None, "none") else r["object"],
+            {True: "units", False: "no units"}.get(r["joint_units"], "")) if t]
+        cells.append([Path(r["file"]).name, ", ".join(tags) or "-",
+                      _text(r["frequency"], 1e-6), _text(r["l1"], 1e6), _text(r["l2"], 1e6),
+                      _text(r["k"]), _text(r["q1"], digits=3), _text(r["q2"], digits=3),
+                      _text(r["efficiency"], 100), _text(r["efficiency_error"], 100, 2),
+                      _text(r["masked_points"], digits=6)])
+    widths = [max(len(c[i]) for c in cells) for i in range(len(head))]
+    lines = ["  ".join(c.ljust(w) for c, w in zip(row, widths, strict=True)).rstrip()
+             for row in cells]
+    lines.insert(1, "  ".join("-" * w for w in widths))
+    return "\n".join(lines)
+
+
+def _mean(rows) -> float:
+    return float(np.mean([r["efficiency"] for r in rows])) if rows else float("nan")
+
+
+def experiment_table(group: str, rows) -> Table:
+    """One of the paper's experiments as a table of mean maximum efficiencies.
+
+    Parameters
+    ----------
+    group : {"distance", "bending", "objects"}
+        The experiment (:func:`wptskin.ingest.experiment_groups`).
+    rows : list of dict
+        Its summary rows.
+
+    Returns
+    -------
+    Table
+        distance: a column per distance, a row per joint-unit state; bending: a column
+        per radius, rows C and S, the straight body as a note; objects: a column per
+        object, the efficiency and its change from "none". Files with the same
+        conditions are averaged.
+    """
+    title = EXPERIMENT_TITLES[group]
+    if any(r["synthetic"] for r in rows):
+        title += " (SYNTHETIC DATA)"
+    if group == "distance":
+        distances = sorted({r["distance"] for r in rows})
+        out = []
+        for state, label in ((False, "without joint units"), (True, "with joint units"),
+                             (None, "untagged")):
+            sel = [r for r in rows if r["joint_units"] is state]
+            if sel:
+                out.append(Row(label, "percent", tuple(
+                    _mean([r for r in sel if r["distance"] == d]) for d in distances)))
+        return Table(title, tuple(f"{100 * d:g} cm" for d in distances), tuple(out))
+    if group == "bending":
+        radii = sorted({r["bend_radius"] for r in rows if r["posture"] in ("C", "S")})
+        out = tuple(Row(f"{shape} shape", "percent", tuple(
+            _mean([r for r in rows if r["posture"] == shape and r["bend_radius"] == radius])
+            for radius in radii)) for shape in ("C", "S")
+            if any(r["posture"] == shape for r in rows))
+        straight = [r for r in rows if r["posture"] in (None, "straight")]
+        notes = (Row("straight", "percent", (_mean(straight),)),) if straight else ()
+        return Table(title, tuple(f"r {100 * radius:g} cm" for radius in radii), out, notes)
+    names = [n for n in dict.fromkeys(["none", *(r["object"] for r in rows)])
+             if any(r["object"] == n for r in rows)]
+    values = tuple(_mean([r for r in rows if r["object"] == n]) for n in names)
+    out = [Row("max efficiency", "percent", values)]
+    if names and names[0] == "none":
+        out.append(Row("change from none", "percent", tuple(v - values[0] for v in values)))
+    return Table(title, tuple(names), tuple(out))
