@@ -220,3 +220,16 @@ def test_fit_finds_what_the_motors_do_as_the_eddy_solver_does():
         / (bare.inductance[0] * bare.inductance[1]))
     assert v["k scale"] == pytest.approx(m_ratio, rel=3e-3, abs=0)
     assert max(fit.residual_after.values()) < 0.005
+
+
+@pytest.mark.parametrize("path", sorted((Path(__file__).parents[1] / "coil_designs").glob(
+    "*.toml")), ids=lambda p: p.name)
+def test_shipped_designs_read_and_calibrate(path):
+    design, fit = calibrated_design(read_design(path))
+    assert (fit is not None) == (path.name == "kanada2025_fitted.toml")
+    if fit is not None:  # the shipped fit reaches the synthetic file's noise level
+        assert max(fit.residual_after.values()) < 0.005
+        notes = Link.from_design(design).calibration_notes
+        assert notes and all(n.endswith("(fitted to distance_1.0cm_units.s2p)")
+                             for n in notes)
+        assert all("L fitted" in n for n in notes)

@@ -173,3 +173,43 @@ def test_posture_fitting_study(tmp_path, capsys):
     assert data["N"] == [2, 3, 4, 5] and out.exists()
     mean = data["equal_mean"]
     assert mean[0] > mean[1] > mean[2] > mean[3]  # more arcs fit the serpenoid better
+
+
+SYNTHETIC = Path(__file__).parents[1] / "measurements" / "synthetic"
+
+
+def test_calibrate_fits_prints_and_draws(tmp_path, capsys):
+    out_png = tmp_path / "overlay.png"
+    assert main(["calibrate", str(KANADA), str(SYNTHETIC / "distance_1.5cm.s2p"),
+                 "--fit", "distance_offset", "-o", str(out_png)]) == 0
+    out = capsys.readouterr().out
+    assert "ports drive, unit 1 (SYNTHETIC DATA)" in out  # ports from the sidecar
+    assert "distance offset: 5.0" in out and "Z21 rms residual" in out
+    assert "maximum efficiency at 6.78 MHz: measured" in out and "calibrated" in out
+    assert out_png.stat().st_size > 10_000
+    assert main(["calibrate", str(KANADA), str(SYNTHETIC / "distance_1.5cm.s2p"),
+                 "--fit", "none", "--json"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    assert set(data["efficiency"]) == {"measured", "model"} and "values" not in data
+    assert main(["calibrate", str(KANADA), str(SYNTHETIC / "distance_1.5cm.s2p"),
+                 "--fit", "size"]) == 1
+    assert "`parameters` must be among" in capsys.readouterr().err
+
+
+def test_synthesize_writes_labelled_files(tmp_path, capsys):
+    assert main(["synthesize", str(KANADA), "-o", str(tmp_path), "--experiment", "bending",
+                 "--json"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    assert data["synthetic"] and len(data["written"]) == 7
+    assert sorted(p.suffix for p in tmp_path.iterdir()) == [".s2p"] * 7 + [".toml"] * 7
+    assert main(["synthesize", str(KANADA), "-o", str(tmp_path), "--experiment",
+                 "bending"]) == 1
+    assert "never overwritten" in capsys.readouterr().err
+
+
+def test_ingest_json(tmp_path, capsys):
+    files = [str(p) for p in sorted(SYNTHETIC.glob("bending_*.s2p"))]
+    assert main(["ingest", *files, "-o", str(tmp_path), "--json"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    assert len(data["files"]) == 7 and list(data["experiments"]) == ["bending"]
+    assert data["experiments"]["bending"]["title"].endswith("(SYNTHETIC DATA)")

@@ -72,8 +72,12 @@ def test_untagged_file_and_no_groups():
     (row,) = summary_rows([item])
     assert item.sidecar.path is None and math.isnan(row["distance"])
     assert row["posture"] is None and not row["synthetic"]
-    # the real pair (manifest: |k| ~ 0.022 at 6.78 MHz)
+    # the real pair (manifest: |k| ~ 0.022 at 6.78 MHz). Only its RX resonates near
+    # 6.78 MHz, so only port 2's capacitor is fitted out (as extract.two_port with
+    # capacitance=(None, "fit") gives: L1 3.63 uH, L2 6.01 uH, see tests/test_extract.py)
     assert 0.015 < abs(row["k"]) < 0.03
+    assert row["l1"] == pytest.approx(3.63e-6, rel=5e-3, abs=0)
+    assert row["l2"] == pytest.approx(6.01e-6, rel=5e-3, abs=0)
     assert experiment_groups([row]) == {}
     spectra = spectrum_rows([item])
     assert len(spectra) == item.result.frequency.size

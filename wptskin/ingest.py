@@ -72,9 +72,10 @@ def ingest(paths, frequency=extract.DESIGN_FREQUENCY, window: int = 11,
 
     Notes
     -----
-    Each port with a series resonance in the band has its capacitance fitted out of L
-    and Q (:func:`wptskin.extract.series_resonance_fit`), unless its sidecar says
-    ``capacitors = false`` or the port is the drive loop.
+    Each port with a series resonance within 20 % of ``frequency`` (Im Z crossing zero
+    upwards: a coil tuned by a series capacitor) has that capacitance fitted out of L
+    and Q (``capacitance="fit"`` of :func:`wptskin.extract.two_port`), unless its
+    sidecar says ``capacitors = false`` or the port is the drive loop.
 
     Raises
     ------
@@ -102,7 +103,8 @@ def ingest(paths, frequency=extract.DESIGN_FREQUENCY, window: int = 11,
             raise InputError(f"`measurement.ports` must name the file's {n} port(s); got "
                              f"{list(sidecar.ports)}.", path=str(tags))
         result = (extract.one_port(measurement) if n == 1 else
-                  extract.two_port(measurement, capacitance=_capacitances(sidecar, measurement)))
+                  extract.two_port(measurement, capacitance=_capacitances(sidecar, measurement,
+                                                                          frequency)))
         point = None
         if result.frequency[0] <= frequency <= result.frequency[-1]:
             point = extract.at_frequency(result, frequency, window=min(window,
@@ -111,26 +113,29 @@ def ingest(paths, frequency=extract.DESIGN_FREQUENCY, window: int = 11,
     return out
 
 
-def _capacitances(sidecar: Sidecar, measurement):
-    """What to de-embed from each port: a fitted series capacitance, or None.
+#: A port is taken as tuned if Im Z crosses zero (upwards) within this fraction of the
+#: design frequency: a tuning capacitor resonates its coil near f0.
+TUNED_BAND = 0.2
 
-    Ports of a sidecar with ``capacitors = false`` are left as measured; otherwise (and
-    without a sidecar) each port with a series resonance in the band has its capacitance
-    fitted out (:func:`wptskin.extract.series_resonance_fit`). A drive-loop port is
-    never de-embedded.
+
+def _capacitances(sidecar: Sidecar, measurement, frequency: float):
+    """What to de-embed from each port: "fit" for a tuned coil port, else None.
+
+    A port is tuned when Im Z crosses zero from below within ``TUNED_BAND`` of the design
+    frequency (a series resonance), unless the sidecar says ``capacitors = false`` or
+    names the port "drive".
     """
     if not sidecar.capacitors:
         return None
-    ports = sidecar.ports or (None, None)
+    freq, z = extract.network_arrays(measurement)
+    ports = sidecar.ports or (None,) * z.shape[1]
     out = []
     for i, port in enumerate(ports):
-        if port == "drive":
-            out.append(None)
-            continue
-        try:
-            out.append(extract.series_resonance_fit(measurement, i).capacitance)
-        except InputError:
-            out.append(None)
+        x = z[:, i, i].imag
+        roots = extract.zero_crossings(freq, x)
+        rising = [r for r in roots if np.interp(r * 1.001, freq, x) > 0]
+        tuned = any(abs(r / frequency - 1) <= TUNED_BAND for r in rising)
+        out.append("fit" if tuned and port != "drive" else None)
     return tuple(out)
 
 

@@ -227,12 +227,13 @@ class Link:
             if not cal.active:
                 continue
             parts = []
+            how = "fitted" if (cal.source or "").startswith("fitted") else "measured"
             if cal.inductance is not None:
                 model = self.external[i, i] + internal_inductance(c, f0)
-                parts.append(f"L measured {format_quantity(cal.inductance, 'uH', 4)} "
+                parts.append(f"L {how} {format_quantity(cal.inductance, 'uH', 4)} "
                              f"(model {format_quantity(model, 'uH', 4)})")
             if cal.resistance is not None:
-                parts.append(f"R measured {format_quantity(cal.resistance, 'ohm', 4)} "
+                parts.append(f"R {how} {format_quantity(cal.resistance, 'ohm', 4)} "
                              f"(model {format_quantity(ac_resistance(c, f0), 'ohm', 4)})")
             if cal.extra_resistance:
                 sign = "+" if cal.extra_resistance > 0 else ""
@@ -241,9 +242,8 @@ class Link:
             if cal.coupling_scale != 1.0:
                 parts.append(f"k to the {'RX' if self.roles[i] == 'tx' else 'TX'} x "
                              f"{cal.coupling_scale:.4g}")
-            if cal.source:
-                parts.append(f"({cal.source})")
-            notes.append(f"{c.name}: " + ", ".join(parts))
+            source = f" ({cal.source})" if cal.source else ""
+            notes.append(f"{c.name}: " + ", ".join(parts) + source)
         return tuple(notes)
 
 

@@ -45,9 +45,10 @@ the AC load of every RX); ``[drive_loop]`` (a square winding like ``[rx]`` plus
 ``coupling_scale``); ``[calibration.fit]`` (a Touchstone ``measurement`` to fit the model
 to before use, relative to the design file: its ``ports``, the ``parameters`` to fit,
 whether ``capacitors`` are in the measured terminals, the ``band`` and whether the
-design's ``metal`` was present; see :mod:`wptskin.calibrate`).
-Later versions add tables for metal, posture and measurements; ``schema_version`` says
-which version a file was written for.
+design's ``metal`` was present; see :mod:`wptskin.calibrate`); ``[[metal]]`` (boxes under
+the units, plates and pipes; see ``coil_designs/kanada2025_metal.toml``). Later versions
+add tables for the power chain and studies; ``schema_version`` says which version a file
+was written for.
 
 Every fault raises :class:`~wptskin.errors.InputError` (or its subclass
 :class:`~wptskin.errors.UnitError` for units) or, for text that is not TOML,
