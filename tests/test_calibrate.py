@@ -149,6 +149,7 @@ def test_design_file_asks_for_calibration(fitted_file):
     assert design.fit.band == (6e6, 7.5e6)
     calibrated, fit = calibrated_design(design)
     assert calibrated.fit is None and fit.source == "bench.s2p"
+    assert calibrated.name == f"{design.name} [fitted to bench.s2p]"
     assert calibrated.calibration["rx"].coupling_scale == pytest.approx(0.88, rel=2e-3,
                                                                          abs=0)
     notes = Link.from_design(calibrated).calibration_notes

@@ -349,7 +349,8 @@ def calibrated_design(design: Design) -> tuple[Design, CalibrationFit | None]:
 
     Reads the requested measurement (:func:`wptskin.iotools.read_touchstone`), fits the
     straight body's link (with the design's metal if the request says it was present)
-    and returns the fitted design; a design without a request is returned unchanged
+    and returns the fitted design, named ``"NAME [fitted to FILE]"`` so that every table
+    and figure titled with it says so; a design without a request is returned unchanged
     with None.
 
     Raises
@@ -369,4 +370,5 @@ def calibrated_design(design: Design) -> tuple[Design, CalibrationFit | None]:
     fit = fit_calibration(link, measurement, request.ports, request.parameters,
                           request.capacitors, request.band,
                           source=os.path.basename(request.measurement))
-    return dataclasses.replace(fit.design, fit=None), fit
+    name = f"{design.name} [fitted to {fit.source}]"  # in every table and figure title
+    return dataclasses.replace(fit.design, fit=None, name=name), fit
