@@ -213,3 +213,32 @@ def test_ingest_json(tmp_path, capsys):
     data = json.loads(capsys.readouterr().out)
     assert len(data["files"]) == 7 and list(data["experiments"]) == ["bending"]
     assert data["experiments"]["bending"]["title"].endswith("(SYNTHETIC DATA)")
+
+
+def test_budget_prints_the_waterfall_and_draws_it(tmp_path, capsys):
+    out_png = tmp_path / "budget.png"
+    assert main(["budget", str(KANADA), "-o", str(out_png)]) == 0
+    out = capsys.readouterr().out
+    assert "power budget at 9 V" in out and "delivered 3.600 W of" in out
+    assert "the paper's 7.6 W in: drawn at a" in out
+    assert out_png.stat().st_size > 10_000
+    assert main(["budget", str(KANADA), "--supply", "4.5 V", "--json"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    assert data["stages"]["DC supply"] > data["stages"]["delivered to unit 1"] > 0
+    assert set(data["units"]) == {"unit 1", "unit 2", "fixed unit"}
+
+
+def test_budget_over_a_gait(tmp_path, capsys):
+    out_png = tmp_path / "gait.png"
+    assert main(["budget", str(KANADA), "--gait", "obstacle", "--duration", "4", "--dt",
+                 "2", "--supply", "3.6 V", "-o", str(out_png)]) == 0
+    out = capsys.readouterr().out
+    assert "obstacle gait, 3 postures" in out and "brown-outs:" in out
+    assert "would be empty" in out  # at 3.6 V the link falls short of two units
+    assert out_png.stat().st_size > 10_000
+
+
+def test_budget_needs_a_power_table(capsys):
+    fitted = KANADA.parent / "kanada2025_metal.toml"
+    assert main(["budget", str(fitted)]) == 1
+    assert "must have a [power] table" in capsys.readouterr().err

@@ -21,7 +21,8 @@ from wptskin.errors import InputError
 from wptskin.link import Link, drive_configuration, link_summary
 
 __all__ = ["PostureResult", "posture_result", "fixed_tuning", "StudyRow", "bending_study",
-           "gait_series", "obstacle_series", "bend_centre", "shape_chain", "PAPER_RADII",
+           "gait_series", "obstacle_series", "gait_postures", "obstacle_postures",
+           "bend_centre", "shape_chain", "PAPER_RADII",
            "PAPER_OBSTACLE_SPEED"]
 
 
@@ -222,16 +223,26 @@ def gait_series(design: Design, steps: int = 16, alpha0: float = 0.7,
     (ndarray, list of PostureResult)
         The phases omega t [rad] of the cycle and the result at each.
     """
+    phases, postures = gait_postures(design, steps, alpha0, quarter_length)
+    fixed = fixed_tuning(design) if design.tuning is not None else None
+    results = [posture_result(design, backbone, placement, side_offset, fixed)
+               for backbone in postures]
+    return phases, results
+
+
+def gait_postures(design: Design, steps: int = 16, alpha0: float = 0.7,
+                  quarter_length=None):
+    """The backbones of one serpentine cycle: (phases omega t [rad], list of ArcChain).
+
+    The joint units split the body into the gait's segments (see :func:`gait_series`).
+    """
     from wptskin.posture import gait_posture
 
     joints = [u.position for u in design.units[:-1]]
     lengths = np.diff([0.0, *joints, design.body_length])
     quarter = design.body_length / 4 if quarter_length is None else quarter_length
-    fixed = fixed_tuning(design) if design.tuning is not None else None
     phases = 2 * np.pi * np.arange(steps) / steps
-    results = [posture_result(design, gait_posture(phase, lengths, alpha0, quarter, 1.0),
-                              placement, side_offset, fixed) for phase in phases]
-    return phases, results
+    return phases, [gait_posture(phase, lengths, alpha0, quarter, 1.0) for phase in phases]
 
 
 #: The paper's speed of obstacle-aided locomotion [m/s].
@@ -267,6 +278,20 @@ def obstacle_series(design: Design, angles=(0.0, 1.2, 0.0), held=(1, 2),
         link at each sample, the RX following their moving units. The units reset to the
         front when the moving unit comes within one RX length of the fixed unit.
     """
+    sequence, placed = obstacle_postures(design, angles, held, speed, duration, dt)
+    tuning = fixed_tuning(design) if design.tuning is not None else None
+    results = [posture_result(moved, backbone, placement, side_offset, tuning)
+               for moved, backbone in placed]
+    return sequence, results
+
+
+def obstacle_postures(design: Design, angles=(0.0, 1.2, 0.0), held=(1, 2),
+                      speed: float = PAPER_OBSTACLE_SPEED, duration: float = 30.0,
+                      dt: float = 2.0):
+    """The obstacle-aided sequence and, at each sample, (design with moved units, ArcChain).
+
+    Arguments as for :func:`obstacle_series`.
+    """
     from wptskin.posture import obstacle_sequence
 
     joints = [u.position for u in design.units[:-1]]
@@ -275,12 +300,10 @@ def obstacle_series(design: Design, angles=(0.0, 1.2, 0.0), held=(1, 2),
     rear = design.body_length - (fixed_unit.position - design.rx.length)
     sequence = obstacle_sequence(lengths, angles, held, speed, duration, dt,
                                  design.tx.width, design.body_length, min_length=rear)
-    tuning = fixed_tuning(design) if design.tuning is not None else None
-    results = []
+    placed = []
     for i in range(len(sequence.times)):
         moved = [dataclasses.replace(u, position=float(s)) for u, s in
                  zip(design.units[:-1], sequence.joints[i, 1:-1], strict=True)]
-        placed = dataclasses.replace(design, units=(*moved, fixed_unit))
-        results.append(posture_result(placed, sequence.posture(i), placement, side_offset,
-                                      tuning))
-    return sequence, results
+        placed.append((dataclasses.replace(design, units=(*moved, fixed_unit)),
+                       sequence.posture(i)))
+    return sequence, placed

@@ -7,6 +7,7 @@ stderr; ``--debug`` shows the traceback), 2 for bad arguments.
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import json
 import os
 import sys
@@ -319,6 +320,85 @@ def _synthesize(args) -> dict:
                      "synthetic": True}}
 
 
+#: The paper's measured DC input [W] (Kanada et al. 2025).
+PAPER_INPUT_POWER = 7.6
+
+
+def _budget(args) -> dict:
+    from wptskin.power import operating_point, supply_for_power
+    from wptskin.report.geometry_figure import save_figure
+    from wptskin.report.power_figures import budget_text, gait_power_figure, waterfall_figure
+
+    design = _read(args)
+    if design.power is not None and args.supply is not None:
+        design = dataclasses.replace(design, power=dataclasses.replace(
+            design.power, supply_voltage=args.supply))
+    if args.gait:
+        from wptskin.power_gait import gait_power
+
+        result = gait_power(design, args.gait, steps=args.steps, cycles=args.cycles,
+                            period=args.period, duration=args.duration, dt=args.dt,
+                            progress=not args.json)
+        lines = [f"{design.name}: {args.gait} gait, {len(result.times)} postures over "
+                 f"{result.times[-1] - result.times[0]:g} s", ""]
+        for k, name in enumerate(result.names):
+            lines.append(f"{name}: link {result.board_input[:, k].min():.3f}-"
+                         f"{result.board_input[:, k].max():.3f} W into the battery board, "
+                         f"load {result.load[:, k].min():.3f}-{result.load[:, k].max():.3f} W"
+                         f", charge {100 * result.charge[0, k]:.1f} -> "
+                         f"{100 * result.charge[-1, k]:.1f} %")
+        outs = result.brownouts()
+        lines.append("brown-outs: " + (", ".join(f"{n} at {t:g} s" for n, t in outs)
+                                        if outs else "none"))
+        for name, seconds in result.time_to_empty().items():
+            lines.append(f"{name}: its cell would be empty {seconds:.0f} s after the end "
+                         "at this gait's mean drain")
+        data = {"design": design.name, "gait": args.gait, "times": result.times.tolist(),
+                "units": list(result.names), "board_input": result.board_input.tolist(),
+                "load": result.load.tolist(), "cell": result.cell.tolist(),
+                "charge": result.charge.tolist(), "brownouts": outs,
+                "supply_power": result.supply_power.tolist()}
+        if args.output:
+            path = save_figure(gait_power_figure(result, f"{design.name}: {args.gait} gait"),
+                               args.output)
+            lines.append(f"wrote {path}")
+            data["output"] = str(path)
+        return {"text": "\n".join(lines), "json": data}
+    budget = operating_point(design)
+    text = budget_text(budget, f"{design.name}: power budget at "
+                               f"{budget.supply_voltage:g} V (straight body)")
+    data = {"design": design.name, "stages": dict(budget.stages()),
+            "efficiency": budget.efficiency,
+            "units": {u.name: {"dc_voltage": u.rectifier.dc_voltage,
+                               "browned_out": u.browned_out} for u in budget.units}}
+    try:
+        volts, paper = supply_for_power(design, PAPER_INPUT_POWER)
+        text += (f"\n\nthe paper's {PAPER_INPUT_POWER:g} W in: drawn at a {volts:.2f} V "
+                 f"supply, delivering {paper.delivered_power:.2f} W "
+                 f"({100 * paper.efficiency:.1f} %; the paper: 3.6 W)")
+        data["paper_input"] = {"supply_voltage": volts,
+                               "delivered": paper.delivered_power}
+    except WptskinError as err:
+        text += f"\n\nthe paper's {PAPER_INPUT_POWER:g} W in: {err}"
+    if args.spice:
+        from wptskin.power_spice import compare_with_spice
+
+        rows = compare_with_spice(design)
+        width = max(len(r.name) for r in rows)
+        text += ("\n\nngspice transient against the analytic model (difference in points of "
+                 "the input; voltages in percent)\n")
+        text += "\n".join(f"{r.name.ljust(width)}  {r.analytic:9.4f} {r.unit}  "
+                          f"{r.spice:9.4f} {r.unit}  {100 * r.difference:+6.2f}" for r in rows)
+        data["spice"] = [{"stage": r.name, "unit": r.unit, "analytic": r.analytic,
+                          "spice": r.spice, "difference": r.difference} for r in rows]
+    if args.output:
+        path = save_figure(waterfall_figure(budget, f"{design.name}: power budget"),
+                           args.output)
+        text += f"\nwrote {path}"
+        data["output"] = str(path)
+    return {"text": text, "json": data}
+
+
 def _quantity(dimension: str, option: str):
     """An argparse type: a number with a unit (or plain SI), converted to SI."""
     from wptskin.units import to_si
@@ -424,6 +504,25 @@ def _parser() -> argparse.ArgumentParser:
                      "plane.", figure=True)
     field.add_argument("--current", type=_quantity("current", "--current"), default=1.0,
                        help="TX current amplitude, e.g. '1 A' (default 1 A)")
+    budget = _command(commands, "budget", _budget, "where every watt goes",
+                      "Solve the power chain (amplifier, drive loop, TX, RX coils, "
+                      "rectifiers, regulators, battery boards) for the DC power of every "
+                      "joint unit and every stage's loss; optionally check it with an "
+                      "ngspice transient, or follow it over a gait with the cells' charge.")
+    budget.add_argument("--supply", type=_quantity("voltage", "--supply"),
+                        help="supply voltage instead of the design's, e.g. '5 V'")
+    budget.add_argument("--spice", action="store_true",
+                        help="compare every stage with an ngspice transient (needs ngspice)")
+    budget.add_argument("--gait", choices=("serpentine", "obstacle"),
+                        help="power and state of charge over a gait instead")
+    budget.add_argument("--steps", type=int, default=16, help="serpentine postures per cycle")
+    budget.add_argument("--cycles", type=int, default=3, help="serpentine cycles")
+    budget.add_argument("--period", type=float, default=8.0,
+                        help="serpentine period [s] (default 8, ASSUMED)")
+    budget.add_argument("--duration", type=float, default=30.0,
+                        help="obstacle-aided sequence length [s]")
+    budget.add_argument("--dt", type=float, default=2.0, help="obstacle-aided time step [s]")
+    budget.add_argument("-o", "--output", help="draw the waterfall or the gait (.png)")
     ingest = commands.add_parser(
         "ingest", help="tabulate and plot a batch of measurements",
         description="Read Touchstone files (with their sidecar TOML tags), extract L, k, Q "

@@ -23,6 +23,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from wptskin import _validate
+from wptskin.circuit.parts import Battery, BatteryManager, ClassDAmplifier, Diode, LinearRegulator
 from wptskin.errors import InputError
 from wptskin.geometry import WINDINGS, Conductor, Filament, rectangular_winding
 from wptskin.geometry.bodies import box, cylinder, plate
@@ -180,6 +181,67 @@ class Calibration:
         """Whether anything is calibrated."""
         return (self.inductance is not None or self.resistance is not None
                 or self.extra_resistance != 0.0 or self.coupling_scale != 1.0)
+
+
+@dataclass(frozen=True)
+class PowerSpec:
+    """The power chain around the link: supply, amplifier, rectifiers, loads.
+
+    Parameters
+    ----------
+    supply_voltage : float
+        DC input of the amplifier [V].
+    amplifier : ClassDAmplifier
+        The amplifier driving the drive loop (or the TX).
+    diode : Diode
+        The diodes of every joint unit's full-bridge rectifier.
+    regulator : LinearRegulator
+        Every joint unit's regulator.
+    loads : tuple of (str, float)
+        Per joint unit, ("power", P [W]) drawn by the unit's electronics and motors, or
+        ("resistance", R [ohm]) across the regulated output.
+    manager : BatteryManager or None
+        The battery board between regulator and load (None: the load is on the
+        regulator).
+    battery : Battery or None
+        Each joint unit's backup cell.
+    initial_charge : float
+        State of charge of the cells at the start of a gait [1].
+    filter_capacitance : float
+        The rectifier's output capacitor [F] (used by the circuit simulation).
+    output_capacitance : float or None
+        A capacitor in series with the amplifier's output when it drives the drive loop
+        [F]: None resonates the loop's own inductance at the design frequency (the
+        series-resonant load a class-D stage is built for); 0: none, the loop untuned.
+    """
+
+    supply_voltage: float
+    amplifier: ClassDAmplifier
+    diode: Diode
+    regulator: LinearRegulator
+    loads: tuple
+    manager: BatteryManager | None = None
+    battery: Battery | None = None
+    initial_charge: float = 1.0
+    filter_capacitance: float = 10e-6
+    output_capacitance: float | None = None
+
+    def __post_init__(self) -> None:
+        _validate.positive(self.supply_voltage, "supply_voltage", "voltage")
+        if self.output_capacitance is not None:
+            _validate.non_negative(self.output_capacitance, "output_capacitance",
+                                   "capacitance")
+        object.__setattr__(self, "loads", tuple(tuple(x) for x in self.loads))
+        for kind, value in self.loads:
+            _validate.one_of(kind, ("power", "resistance"), "loads")
+            _validate.positive(value, "loads", "power" if kind == "power" else "resistance")
+        if not 0 <= self.initial_charge <= 1:
+            raise InputError(f"`initial_charge` must be between 0 and 1; got "
+                             f"{self.initial_charge!r}.")
+        if (self.battery is None) != (self.manager is None):
+            raise InputError("`battery` and `battery_manager` must be given together; got "
+                             "only one.")
+        _validate.positive(self.filter_capacitance, "filter_capacitance", "capacitance")
 
 
 #: The parameter groups a calibration fit may free (:mod:`wptskin.calibrate`).
@@ -347,6 +409,8 @@ class Design:
     fit : FitRequest or None, optional
         A measurement to calibrate the model to before it is used
         (:func:`wptskin.calibrate.calibrated_design`).
+    power : PowerSpec or None, optional
+        The power chain (:mod:`wptskin.power`).
     """
 
     name: str
@@ -365,6 +429,7 @@ class Design:
     source: str | None = None
     sha256: str | None = None
     fit: FitRequest | None = None
+    power: PowerSpec | None = None
 
     def __post_init__(self) -> None:
         _validate.positive(self.frequency, "frequency", "frequency")
@@ -381,6 +446,9 @@ class Design:
                     p not in allowed for p in self.fit.ports):
                 raise InputError(f"`fit.ports` must be distinct names among {allowed}; got "
                                  f"{list(self.fit.ports)}.")
+        if self.power is not None and len(self.power.loads) != len(self.units):
+            raise InputError(f"`power.loads` must give one load per joint unit "
+                             f"({len(self.units)}); got {len(self.power.loads)}.")
         unknown = set(self.calibration) - {"tx", "rx"}
         if unknown or not all(isinstance(c, Calibration) for c in self.calibration.values()):
             raise InputError(f"`calibration` must map 'tx' and/or 'rx' to Calibration; got "

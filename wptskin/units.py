@@ -51,6 +51,7 @@ SI_UNITS: dict[str, str] = {
     "voltage": "V",
     "current": "A",
     "power": "W",
+    "charge": "C",
     "angle": "rad",
     "dimensionless": "dimensionless",
 }

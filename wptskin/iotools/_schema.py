@@ -15,7 +15,7 @@ from wptskin.errors import InputError, UnitError
 from wptskin.units import SI_UNITS, to_si
 
 __all__ = ["Quantity", "Number", "Integer", "Boolean", "Text", "Choice", "Table",
-           "ArrayOfTables", "TableMap", "List", "SchemaError", "dotted"]
+           "ArrayOfTables", "TableMap", "List", "Pair", "SchemaError", "dotted"]
 
 
 class SchemaError(InputError):
@@ -213,3 +213,19 @@ class List:
             raise SchemaError(f"`{dotted(path)}` must be an array of {wanted} values; got "
                               f"{value!r}.", path)
         return [self.item.convert(v, (*path, i)) for i, v in enumerate(value)]
+
+
+@dataclass(frozen=True)
+class Pair:
+    """A two-element TOML array whose elements are checked by ``first`` and ``second``."""
+
+    first: object
+    second: object
+    required: bool = True
+    default: list | None = None
+
+    def convert(self, value, path):
+        if not isinstance(value, list) or len(value) != 2:
+            raise SchemaError(f"`{dotted(path)}` must be a pair [a, b]; got {value!r}.", path)
+        return (self.first.convert(value[0], (*path, 0)),
+                self.second.convert(value[1], (*path, 1)))

@@ -42,13 +42,14 @@ Optional: ``design.description``; ``tx``/``rx`` ``corner_radius`` and ``lead_gap
 the AC load of every RX); ``[drive_loop]`` (a square winding like ``[rx]`` plus
 ``position`` along the body and ``distance`` above the TX); ``[calibration.tx]`` and
 ``[calibration.rx]`` (measured ``inductance``, ``resistance``, ``extra_resistance``,
-``coupling_scale``); ``[calibration.fit]`` (a Touchstone ``measurement`` to fit the model
-to before use, relative to the design file: its ``ports``, the ``parameters`` to fit,
-whether ``capacitors`` are in the measured terminals, the ``band`` and whether the
-design's ``metal`` was present; see :mod:`wptskin.calibrate`); ``[[metal]]`` (boxes under
-the units, plates and pipes; see ``coil_designs/kanada2025_metal.toml``). Later versions
-add tables for the power chain and studies; ``schema_version`` says which version a file
-was written for.
+``coupling_scale``); ``[power]`` and ``[parts.NAME]`` (the power chain, see
+:mod:`wptskin.iotools.power_tables`); ``[calibration.fit]`` (a Touchstone
+``measurement`` to fit the model to before use, relative to the design file: its
+``ports``, the ``parameters`` to fit, whether ``capacitors`` are in the measured
+terminals, the ``band`` and whether the design's ``metal`` was present; see
+:mod:`wptskin.calibrate`); ``[[metal]]`` (boxes under the units, plates and pipes; see
+``coil_designs/kanada2025_metal.toml``). Later versions add tables for studies;
+``schema_version`` says which version a file was written for.
 
 Every fault raises :class:`~wptskin.errors.InputError` (or its subclass
 :class:`~wptskin.errors.UnitError` for units) or, for text that is not TOML,
@@ -79,6 +80,7 @@ from wptskin.geometry import WINDINGS, Conductor, conductor
 from wptskin.iotools import _schema as s
 from wptskin.iotools._toml_file import convert, parse_toml, read_bytes
 from wptskin.iotools._toml_lines import KeyLines
+from wptskin.iotools.power_tables import PARTS_SCHEMA, POWER_SCHEMA, build_power
 
 __all__ = ["read_design", "parse_design", "SCHEMA_VERSION", "DESIGN_SCHEMA"]
 
@@ -138,6 +140,8 @@ DESIGN_SCHEMA = s.Table({
                                             required=False)},
                       required=False),
     "load": s.Table({"resistance": s.Quantity("resistance")}, required=False),
+    "power": POWER_SCHEMA,
+    "parts": PARTS_SCHEMA,
     "calibration": s.Table({**{side: s.Table({
         "inductance": s.Quantity("inductance", required=False),
         "resistance": s.Quantity("resistance", required=False),
@@ -272,7 +276,8 @@ def _build(v: dict, lines: KeyLines, path: str, sha256: str) -> Design:
                   for i, m in enumerate(v["metal"] or []))
     return _located(lambda: Design(d["name"], d["frequency"], v["body"]["length"], tx, rx,
                                    units, distance, d["description"], tuning, load,
-                                   calibration, drive, metal, path, sha256, fit),
+                                   calibration, drive, metal, path, sha256, fit,
+                                   build_power(v["power"], v["parts"], len(units))),
                     ("units",), keys)
 
 
