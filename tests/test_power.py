@@ -165,3 +165,26 @@ def test_spice_refuses_what_it_cannot_draw(design):
     circuit = chain_circuit(design, budget)
     assert circuit.terminated == (0,) and circuit.driven == 4
     assert circuit.load_current == tuple(u.regulator.input_current for u in budget.units)
+
+
+def test_netlist_written_for_the_user(design, tmp_path):
+    from wptskin.power_spice import write_netlist
+
+    path = write_netlist(design, tmp_path / "chain.cir")
+    text = path.read_text()
+    assert text.startswith("* wptskin power chain: full bridge at 6780000 Hz, 5 coils")
+    assert text.count("\nK") == 10 and ".model drect D(IS=2.4e-06 N=1.44" in text
+    assert ".tran" in text and text.rstrip().endswith(".end")
+
+
+def test_budget_spice_without_ngspice_is_one_clear_line(tmp_path):
+    import os
+    import subprocess
+    import sys
+
+    env = {**os.environ, "PATH": str(tmp_path)}  # nothing on the PATH: no ngspice
+    run = subprocess.run([sys.executable, "-m", "wptskin.cli", "budget", str(KANADA),
+                          "--spice"], capture_output=True, text=True, env=env, check=False)
+    assert run.returncode == 1
+    assert run.stderr.strip().splitlines() == [run.stderr.strip()]
+    assert "ngspice must be installed and on the PATH" in run.stderr

@@ -391,6 +391,12 @@ def _budget(args) -> dict:
                           f"{r.spice:9.4f} {r.unit}  {100 * r.difference:+6.2f}" for r in rows)
         data["spice"] = [{"stage": r.name, "unit": r.unit, "analytic": r.analytic,
                           "spice": r.spice, "difference": r.difference} for r in rows]
+    if args.netlist:
+        from wptskin.power_spice import write_netlist
+
+        path = write_netlist(design, args.netlist)
+        text += f"\nwrote {path} (run it with: ngspice -b {path})"
+        data["netlist"] = str(path)
     if args.output:
         path = save_figure(waterfall_figure(budget, f"{design.name}: power budget"),
                            args.output)
@@ -513,6 +519,8 @@ def _parser() -> argparse.ArgumentParser:
                         help="supply voltage instead of the design's, e.g. '5 V'")
     budget.add_argument("--spice", action="store_true",
                         help="compare every stage with an ngspice transient (needs ngspice)")
+    budget.add_argument("--netlist", metavar="FILE",
+                        help="write the chain as an ngspice transient netlist")
     budget.add_argument("--gait", choices=("serpentine", "obstacle"),
                         help="power and state of charge over a gait instead")
     budget.add_argument("--steps", type=int, default=16, help="serpentine postures per cycle")

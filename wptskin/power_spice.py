@@ -27,11 +27,13 @@ import numpy as np
 
 from wptskin.design import Design
 from wptskin.errors import InputError
-from wptskin.iotools.spice_chain import ChainCircuit, simulate_chain
+from wptskin.iotools._atomic import atomic_path
+from wptskin.iotools.spice_chain import ChainCircuit, chain_netlist, simulate_chain
 from wptskin.link import Link
 from wptskin.power import PowerBudget, chain_matrix, operating_point, output_capacitance
 
-__all__ = ["chain_circuit", "StageComparison", "compare_with_spice", "SPICE_FILTER"]
+__all__ = ["chain_circuit", "StageComparison", "compare_with_spice", "write_netlist",
+           "SPICE_FILTER"]
 
 #: The largest rectifier output capacitor the transient uses [F].
 SPICE_FILTER = 200e-9
@@ -145,3 +147,24 @@ def compare_with_spice(design: Design, link: Link | None = None, settle_periods:
                  StageComparison(f"DC voltage {unit.name}", "V", r.dc_voltage,
                                  float(sim.dc_voltage[k]), r.dc_voltage)]
     return rows
+
+
+def write_netlist(design: Design, path, settle_periods: int = 600, average_periods: int = 20,
+                  steps_per_period: int = 200, link: Link | None = None):
+    """Write the chain's transient netlist at the design's operating point; return the path.
+
+    The file runs as it is (``ngspice -b FILE``) for ``settle_periods + average_periods``
+    periods with a largest step of T / ``steps_per_period``; the regulators are the
+    current sinks of the analytic point and the output capacitors start at its voltages.
+    """
+    from pathlib import Path
+
+    link = Link.from_design(design) if link is None else link
+    circuit = chain_circuit(design, operating_point(design, link), link)
+    period = 1.0 / design.frequency
+    text = chain_netlist(circuit, (settle_periods + average_periods) * period,
+                         period / steps_per_period)
+    target = Path(path)
+    with atomic_path(target) as tmp:
+        tmp.write_text(text)
+    return target
