@@ -33,7 +33,7 @@ ALLOWED = {
                "bending", "extract"},
     "cli": {"leaves", "iotools", "report", "design", "link", "circuit", "posture",
             "bending", "environment", "calibrate", "extract", "ingest", "ports",
-            "synthetic"},
+            "synthetic", "power", "power_gait", "power_spice"},
 }
 LEAVES = {"units", "errors", "_validate", "constants", "__init__"}
 

@@ -29,6 +29,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from wptskin import _validate
 from wptskin.circuit.parts import ClassDAmplifier
 
 __all__ = ["fundamental_amplitude", "AmplifierLoss", "amplifier_loss"]
@@ -86,6 +87,8 @@ def amplifier_loss(amplifier: ClassDAmplifier, supply_voltage: float, current_am
     AmplifierLoss
     """
     i = float(abs(current_amplitude))
+    _validate.positive(frequency, "frequency", "frequency")
+    _validate.non_negative(supply_voltage, "supply_voltage", "voltage")
     r_path = amplifier.path_resistance
     zvs = 0.0
     if amplifier.zvs_inductance is not None:

@@ -170,7 +170,11 @@ class ClassDAmplifier:
 
 
 def _table(values, name: str) -> np.ndarray:
-    table = np.asarray(values, dtype=float)
+    try:
+        table = np.asarray(values, dtype=float)
+    except (TypeError, ValueError) as err:
+        raise InputError(f"`{name}` must be rows of (current [A], value) numbers; got "
+                         f"{values!r}.") from err
     if table.ndim != 2 or table.shape[1] != 2 or table.shape[0] < 1 or not np.all(
             np.isfinite(table)) or np.any(np.diff(table[:, 0]) <= 0) or np.any(table < 0):
         raise InputError(f"`{name}` must be rows of (current [A], value) with increasing, "

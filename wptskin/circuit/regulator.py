@@ -8,7 +8,9 @@ pass transistor saturates and V_out = V_in - V_do. It dissipates
     P = (V_in - V_out) I_out + V_in I_gnd
 
 (Microchip MIC2915x datasheet DS20005685, "Application information"). Dropout and
-ground current are interpolated linearly in the datasheet's tables.
+ground current are interpolated linearly in the datasheet's tables. Above V_in,max or
+the current limit the point is flagged out of regulation but its output is left at
+V_out: what the part then does (shut down, fold back) is not modelled.
 """
 
 from __future__ import annotations
@@ -17,6 +19,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from wptskin import _validate
 from wptskin.circuit.parts import LinearRegulator
 
 __all__ = ["RegulatorPoint", "regulator_point", "dropout_voltage", "ground_current",
@@ -70,8 +73,15 @@ class RegulatorPoint:
 
 def regulator_point(regulator: LinearRegulator, input_voltage: float,
                     output_current: float) -> RegulatorPoint:
-    """The regulator with ``input_voltage`` [V] and a load of ``output_current`` [A]."""
-    v_in, i_out = float(input_voltage), float(output_current)
+    """The regulator with ``input_voltage`` [V] and a load of ``output_current`` [A].
+
+    Raises
+    ------
+    InputError
+        If the voltage or the current is negative or not finite.
+    """
+    v_in = _validate.non_negative(input_voltage, "input_voltage", "voltage")
+    i_out = _validate.non_negative(output_current, "output_current", "current")
     i_gnd = ground_current(regulator, i_out)
     drop = dropout_voltage(regulator, i_out)
     regulating = (v_in >= regulator.output_voltage + drop
