@@ -10,7 +10,7 @@ from wptskin.errors import InputError
 from wptskin.iotools import read_design
 
 HERE = Path(__file__).parents[1] / "coil_designs"
-BASE = (HERE / "kanada2025.toml").read_text()
+BASE = (HERE / "kanada2025.toml").read_text().split("\n# ---- metal")[0]
 MOTORS = '''
 [[metal]]
 name = "motors"
@@ -59,7 +59,9 @@ def test_metal_cli(tmp_path, capsys):
     data = json.loads(capsys.readouterr().out)
     assert [c["name"] for c in data["coils"]] == ["no metal", "motors"]
     assert data["coils"][1]["efficiency_drop"] > 0
-    assert main(["metal", str(HERE / "kanada2025.toml")]) == 1
+    bare = tmp_path / "bare.toml"
+    bare.write_text(BASE)
+    assert main(["metal", str(bare)]) == 1
     assert "must have [[metal]] objects" in capsys.readouterr().err
 
 

@@ -1,5 +1,6 @@
 """Synthetic measurements of the paper's experiments: labelled, reproducible, physical."""
 
+import dataclasses
 import hashlib
 from pathlib import Path
 from types import SimpleNamespace
@@ -41,7 +42,8 @@ def test_the_papers_experiments(design):
         0.005, 0.005, 0.01, 0.01, 0.015, 0.015, 0.02, 0.02]
     assert [e.conditions.object for e in ex if e.group == "objects"] == [
         "none", "wood", "water bottle", "metal pipe"]
-    plain = paper_experiments(read_design(KANADA))  # no metal: no units, no pipe
+    plain = paper_experiments(dataclasses.replace(read_design(KANADA), metal=()))
+    # no metal: no units, no pipe
     assert len(plain) == 4 + 7 + 3
     assert experiment_ports(design) == ("drive", "unit 1")
 
