@@ -405,6 +405,21 @@ def _budget(args) -> dict:
     return {"text": text, "json": data}
 
 
+def _report(args) -> dict:
+    from pathlib import Path
+
+    from wptskin.report.build import write_design_report
+
+    design = _read(args)
+    folder = Path(args.output) if args.output else Path("reports") / Path(args.design).stem
+    notes = getattr(args, "calibration", None)
+    paths = write_design_report(design, folder, pdf=not args.no_pdf,
+                                progress=not args.json,
+                                calibration=notes["notes"] if notes else ())
+    return {"text": "\n".join(f"wrote {p}" for p in paths),
+            "json": {"design": design.name, "written": [str(p) for p in paths]}}
+
+
 def _quantity(dimension: str, option: str):
     """An argparse type: a number with a unit (or plain SI), converted to SI."""
     from wptskin.units import to_si
@@ -510,6 +525,13 @@ def _parser() -> argparse.ArgumentParser:
                      "plane.", figure=True)
     field.add_argument("--current", type=_quantity("current", "--current"), default=1.0,
                        help="TX current amplitude, e.g. '1 A' (default 1 A)")
+    report = _command(commands, "report", _report, "write the design report (HTML, PDF)",
+                      "Run every study of the design (geometry, field, coils against the "
+                      "paper, link, width, distance, bending, objects, fitting, gait, "
+                      "measurements, power) and write a self-contained HTML report and a "
+                      "PDF.")
+    report.add_argument("-o", "--output", help="output folder (default reports/DESIGN)")
+    report.add_argument("--no-pdf", action="store_true", help="write the HTML only")
     budget = _command(commands, "budget", _budget, "where every watt goes",
                       "Solve the power chain (amplifier, drive loop, TX, RX coils, "
                       "rectifiers, regulators, battery boards) for the DC power of every "

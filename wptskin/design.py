@@ -411,6 +411,9 @@ class Design:
         (:func:`wptskin.calibrate.calibrated_design`).
     power : PowerSpec or None, optional
         The power chain (:mod:`wptskin.power`).
+    measurements : tuple of str, optional
+        Touchstone files of this design's coils (paths resolved against the design file),
+        compared with the model in its report.
     """
 
     name: str
@@ -430,6 +433,7 @@ class Design:
     sha256: str | None = None
     fit: FitRequest | None = None
     power: PowerSpec | None = None
+    measurements: tuple = ()
 
     def __post_init__(self) -> None:
         _validate.positive(self.frequency, "frequency", "frequency")
@@ -446,6 +450,7 @@ class Design:
                     p not in allowed for p in self.fit.ports):
                 raise InputError(f"`fit.ports` must be distinct names among {allowed}; got "
                                  f"{list(self.fit.ports)}.")
+        object.__setattr__(self, "measurements", tuple(self.measurements))
         if self.power is not None and len(self.power.loads) != len(self.units):
             raise InputError(f"`power.loads` must give one load per joint unit "
                              f"({len(self.units)}); got {len(self.power.loads)}.")

@@ -48,7 +48,9 @@ the AC load of every RX); ``[drive_loop]`` (a square winding like ``[rx]`` plus
 ``ports``, the ``parameters`` to fit, whether ``capacitors`` are in the measured
 terminals, the ``band`` and whether the design's ``metal`` was present; see
 :mod:`wptskin.calibrate`); ``[[metal]]`` (boxes under the units, plates and pipes; see
-``coil_designs/kanada2025_metal.toml``). Later versions add tables for studies;
+``coil_designs/kanada2025_metal.toml``); ``[measurements]`` (``files``: Touchstone
+files of these coils, relative to the design file, that its report compares with the
+model). Later versions add tables for studies;
 ``schema_version`` says which version a file was written for.
 
 Every fault raises :class:`~wptskin.errors.InputError` (or its subclass
@@ -141,6 +143,7 @@ DESIGN_SCHEMA = s.Table({
                       required=False),
     "load": s.Table({"resistance": s.Quantity("resistance")}, required=False),
     "power": POWER_SCHEMA,
+    "measurements": s.Table({"files": s.List(s.Text())}, required=False),
     "parts": PARTS_SCHEMA,
     "calibration": s.Table({**{side: s.Table({
         "inductance": s.Quantity("inductance", required=False),
@@ -257,12 +260,12 @@ def _build(v: dict, lines: KeyLines, path: str, sha256: str) -> Design:
     if cal.get("fit") is not None:
         req = cal["fit"]
         measurement = req["measurement"]
-        if not os.path.isabs(measurement) and path not in ("<string>", "<stream>"):
-            measurement = os.path.join(os.path.dirname(os.path.abspath(path)), measurement)
+        measurement = _relative(measurement, path)
         fit = _located(lambda: FitRequest(measurement, req["ports"], req["parameters"],
                                           req["capacitors"], req["band"] and tuple(req["band"]),
                                           req["metal"]), ("calibration", "fit"))
     keys["fit.ports"] = ("calibration", "fit", "ports")
+    measured = tuple(_relative(f, path) for f in (v["measurements"] or {}).get("files") or ())
     load = None if v["load"] is None else v["load"]["resistance"]
     drive = None
     if v["drive_loop"] is not None:
@@ -277,8 +280,16 @@ def _build(v: dict, lines: KeyLines, path: str, sha256: str) -> Design:
     return _located(lambda: Design(d["name"], d["frequency"], v["body"]["length"], tx, rx,
                                    units, distance, d["description"], tuning, load,
                                    calibration, drive, metal, path, sha256, fit,
-                                   build_power(v["power"], v["parts"], len(units))),
+                                   build_power(v["power"], v["parts"], len(units)),
+                                   measured),
                     ("units",), keys)
+
+
+def _relative(name: str, path: str) -> str:
+    """``name`` resolved against the directory of the design file ``path``."""
+    if os.path.isabs(name) or path in ("<string>", "<stream>"):
+        return name
+    return os.path.join(os.path.dirname(os.path.abspath(path)), name)
 
 
 def _metal(m: dict, extra: dict) -> Metal:

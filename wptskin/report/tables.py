@@ -19,6 +19,7 @@ from wptskin.link import CoilParameters, LinkSummary
 from wptskin.units import SI_UNITS, format_quantity, ureg
 
 __all__ = ["Row", "Table", "coil_table", "inductance_table", "link_table", "study_table",
+           "paper_comparison_table",
            "metal_table"]
 
 
@@ -242,6 +243,8 @@ def _tidy(values: tuple) -> tuple:
 def _show(value, unit: str | None) -> str:
     if unit is None:
         return str(value)
+    if isinstance(value, (float, np.floating)) and np.isnan(value):
+        return "-"
     if unit == "":
         return f"{value:.4g}"
     return format_quantity(value, unit, digits=4)
@@ -335,3 +338,43 @@ def metal_table(effects, design: Design) -> Table:
                                              for m in design.metal) or "none",)))
     return Table(f"{design.name}: conducting objects near the coils",
                  tuple(e.name for e in effects), tuple(rows), notes)
+
+
+def paper_comparison_table(params: CoilParameters, design: Design, measured: dict) -> Table:
+    """The model's L, R and Q of the TX and the first RX against the paper's measurements.
+
+    Parameters
+    ----------
+    params : CoilParameters
+        From :func:`wptskin.link.coil_parameters` at the design frequency.
+    design : Design
+        The design.
+    measured : dict
+        ``{"tx": {...}, "rx": {...}}`` with ``inductance`` [H], ``resistance`` [ohm] and
+        optionally ``quality_factor`` (:data:`wptskin.studies.PAPER_MEASURED`).
+
+    Returns
+    -------
+    Table
+        Columns: TX model, TX paper, RX model, RX paper; rows L, R, Q and the model's k
+        between them (NaN where the paper gives no value).
+    """
+    tx, rx = 0, 1
+    nan = float("nan")
+
+    def paper(side, key):
+        m = measured[side]
+        if key == "quality_factor" and key not in m:
+            return 2 * np.pi * params.frequency * m["inductance"] / m["resistance"]
+        return m.get(key, nan)
+
+    rows = (Row("L", "uH", (params.inductance[tx, tx], paper("tx", "inductance"),
+                            params.inductance[rx, rx], paper("rx", "inductance"))),
+            Row("R", "ohm", (params.resistance[tx], paper("tx", "resistance"),
+                             params.resistance[rx], paper("rx", "resistance"))),
+            Row("Q", "", (params.quality_factor[tx], paper("tx", "quality_factor"),
+                          params.quality_factor[rx], paper("rx", "quality_factor"))),
+            Row("k TX-RX", "", (params.coupling[tx, rx], nan, params.coupling[tx, rx], nan)))
+    return Table(f"{design.name}: the model's coils against the paper's measurements",
+                 ("TX model", "TX paper", "RX model", "RX paper"), rows,
+                 (Row("frequency", "MHz", (params.frequency,)),))

@@ -1,0 +1,88 @@
+"""The design report of the paper's design, built once: content, escaping, browser."""
+
+import dataclasses
+import importlib.util
+import re
+from pathlib import Path
+
+import pytest
+
+from wptskin.cli import main
+from wptskin.iotools import read_design
+from wptskin.report.build import assumptions, write_design_report
+
+KANADA = Path(__file__).parents[2] / "coil_designs" / "kanada2025.toml"
+_spec = importlib.util.spec_from_file_location(
+    "document_tests", Path(__file__).with_name("test_document.py"))
+_document_tests = importlib.util.module_from_spec(_spec)
+_spec.loader.exec_module(_document_tests)
+
+SECTIONS = ["Summary", "Geometry and field", "Coils against the paper", "Coil width",
+            "Distance", "Bending", "Nearby objects", "Serpentine fitting",
+            "Coupling over a gait", "Measurements against the model", "Power budget",
+            "Assumptions and calibration"]
+
+
+@pytest.fixture(scope="module")
+def report(tmp_path_factory):
+    design = read_design(KANADA)
+    evil = dataclasses.replace(design, name="kanada <script>alert(1)</script> & co")
+    folder = tmp_path_factory.mktemp("report")
+    paths = write_design_report(evil, folder, progress=False)
+    return folder, paths, paths[0].read_text(encoding="utf-8")
+
+
+def test_files_and_sections(report):
+    folder, paths, html = report
+    assert [p.name for p in paths] == ["index.html", "report.pdf"]
+    assert sorted(p.name for p in folder.iterdir()) == ["index.html", "report.pdf"]
+    assert paths[1].read_bytes().startswith(b"%PDF")
+    headings = re.findall(r"<h2[^>]*>(.*?)</h2>", html)
+    assert [h for h in headings if h in SECTIONS] == SECTIONS
+    # figures: geometry, field, width, distance, bending, objects, fitting, gait, two
+    # measurement overlays, the power waterfall
+    assert html.count('<img src="data:image/png;base64,') == 11
+
+
+def test_user_strings_are_escaped_in_the_real_report(report):
+    _, _, html = report
+    assert "<script" not in html
+    assert "kanada &lt;script&gt;alert(1)&lt;/script&gt; &amp; co" in html
+
+
+def test_report_says_what_it_assumed_and_where_it_came_from(report):
+    _, _, html = report
+    text = KANADA.read_text()
+    found = assumptions(text)
+    assert len(found) >= 8 and all("ASSUMED" in a for a in found)
+    assert found[0].split("ASSUMED")[1][:30].strip() in html.replace("\n", " ")
+    assert read_design(KANADA).sha256 in html
+    assert "SYNTHETIC DATA" in html  # the listed measurement files are synthetic
+    assert "The paper measured 7.6 W in" in html
+
+
+def test_assumption_blocks_join_their_comment_lines():
+    text = ("# Paper: a thing.\n# ASSUMED: first line\n# second line\nkey = 1  # ASSUMED x\n"
+            "\n# not assumed\n")
+    assert assumptions(text) == ["Paper: a thing. ASSUMED: first line second line "
+                                 "ASSUMED x"]
+
+
+@_document_tests.needs_chromium
+def test_the_real_report_renders_in_chromium(report, tmp_path):
+    _, paths, _ = report
+    code, console, shot = _document_tests.chromium_screenshot(paths[0], tmp_path)
+    assert code == 0 and console == []
+    assert shot.read_bytes().startswith(_document_tests.PNG_SIGNATURE)
+
+
+def test_cli_report_writes_to_reports_design_by_default(tmp_path, monkeypatch, capsys):
+    import wptskin.report.build as build
+
+    calls = []
+    monkeypatch.setattr(build, "write_design_report", lambda design, folder, **kw: calls.append(
+        (design.name, Path(folder), kw)) or [Path(folder) / "index.html"])
+    monkeypatch.chdir(tmp_path)
+    assert main(["report", str(KANADA), "--no-pdf"]) == 0
+    assert calls[0][1] == Path("reports") / "kanada2025" and calls[0][2]["pdf"] is False
+    assert "wrote reports/kanada2025/index.html" in capsys.readouterr().out

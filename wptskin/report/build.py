@@ -1,0 +1,290 @@
+"""The design report: every study of a design in one self-contained HTML file and a PDF.
+
+:func:`build_document` runs the named studies (:mod:`wptskin.studies`), draws them and
+collects them with the design's tables, measurement overlays, power budget, assumptions
+and provenance into a :class:`~wptskin.report.document.Document`;
+:func:`write_design_report` writes it (:func:`~wptskin.report.document.write_report`).
+"""
+
+from __future__ import annotations
+
+import datetime
+import os
+import platform
+from importlib import metadata
+
+import numpy as np
+
+import wptskin
+from wptskin import studies
+from wptskin.design import Design
+from wptskin.report.document import (
+    Document,
+    FigureItem,
+    PreItem,
+    Section,
+    TableItem,
+    TextItem,
+    table_item,
+    write_report,
+)
+
+__all__ = ["build_document", "write_design_report", "assumptions"]
+
+
+def assumptions(text: str) -> list[str]:
+    """The design file's ASSUMED comments, each with the comment lines that continue it.
+
+    Parameters
+    ----------
+    text : str
+        The design file's text.
+
+    Returns
+    -------
+    list of str
+        One entry per comment block containing "ASSUMED", the ``#`` marks removed and
+        the lines joined.
+    """
+    blocks, current = [], []
+    for line in text.splitlines():
+        stripped = line.strip()
+        comment = stripped.startswith("#") or ("#" in stripped and "=" in stripped.split(
+            "#")[0])
+        if comment:
+            current.append(stripped.split("#", 1)[1].strip())
+        elif current:
+            blocks.append(" ".join(current))
+            current = []
+    if current:
+        blocks.append(" ".join(current))
+    return [b for b in blocks if "ASSUMED" in b]
+
+
+def _versions() -> dict[str, str]:
+    out = {"wptskin": wptskin.__version__, "python": platform.python_version()}
+    for name in ("numpy", "scipy", "scikit-rf", "matplotlib", "pint", "numba", "xarray"):
+        try:
+            out[name] = metadata.version(name)
+        except metadata.PackageNotFoundError:
+            out[name] = "not installed"
+    return out
+
+
+def _summary(design: Design, summary) -> Section:
+    from wptskin.report.tables import coil_table
+
+    lines = [f"frequency {design.frequency / 1e6:g} MHz, TX {100 * design.tx.length:g} x "
+             f"{100 * design.tx.width:g} cm, {design.tx.turns:g} turns; "
+             f"{len(design.units)} joint units, RX {100 * design.rx.length:g} x "
+             f"{100 * design.rx.width:g} cm; TX-RX distance "
+             f"{1000 * design.tx_rx_distance:g} mm",
+             f"maximum efficiency into all RX: {100 * summary.joint_efficiency:.1f} % "
+             "(TX driven directly)"]
+    if summary.loop_joint_efficiency is not None:
+        lines.append(f"maximum efficiency into all RX through the drive loop: "
+                     f"{100 * summary.loop_joint_efficiency:.1f} %")
+    return Section("Summary", [TextItem(design.description or design.name),
+                               PreItem("\n".join(lines)), table_item(coil_table(design))])
+
+
+def _experiment_section(title: str, group: str, rows, caption: str) -> Section:
+    from wptskin.ingest import experiment_groups
+    from wptskin.report.measurement_figures import experiment_figure
+    from wptskin.report.measurement_tables import experiment_table
+
+    members = experiment_groups(rows).get(group)
+    if not members:
+        return Section(title, [TextItem("The design has nothing for this study (no "
+                                        "objects or joint-unit metal).")])
+    return Section(title, [FigureItem(title, experiment_figure(group, members), caption),
+                           table_item(experiment_table(group, members))])
+
+
+def _measurements(design: Design) -> Section:
+    from types import SimpleNamespace
+
+    from wptskin.extract import at_frequency, two_port
+    from wptskin.iotools import read_touchstone
+    from wptskin.iotools.sidecar import read_sidecar, sidecar_path
+    from wptskin.link import Link
+    from wptskin.ports import port_impedance
+    from wptskin.report.measurement_figures import overlay_figure
+    from wptskin.synthetic import experiment_ports
+
+    items = []
+    link = Link.from_design(design)
+    for path in design.measurements:
+        m = read_touchstone(path)
+        tags = sidecar_path(path)
+        car = read_sidecar(tags) if tags.exists() else None
+        ports = (car.ports if car and car.ports else
+                 experiment_ports(design)[: m.network.nports])
+        model = port_impedance(link, m.frequency, ports,
+                               car.capacitors if car else True)
+        name = os.path.basename(path)
+        label = " (SYNTHETIC DATA)" if car and car.synthetic else ""
+        text = f"{name}{label}: ports {', '.join(ports)}"
+        if m.network.nports == 2:
+            meas = at_frequency(two_port(m), design.frequency)
+            mod = two_port(SimpleNamespace(f=m.frequency, z=model))
+            eta = np.interp(design.frequency, m.frequency, mod.efficiency)
+            text += (f"; maximum efficiency at {design.frequency / 1e6:g} MHz: measured "
+                     f"{100 * meas['efficiency']:.2f} +- "
+                     f"{100 * meas.errors['efficiency']:.2f} %, model {100 * eta:.2f} %")
+        items += [FigureItem(f"{name}{label}", overlay_figure(
+            m.frequency, m.network.z, {"model": model}, f"{name}{label}",
+            design.frequency), "Measurement as dots, the model as lines."), PreItem(text)]
+    return Section("Measurements against the model", items or [TextItem(
+        "The design file lists no measurement files ([measurements] files = [...]).")])
+
+
+def _power(design: Design) -> Section:
+    from wptskin.report.power_figures import budget_text, waterfall_figure
+
+    result = studies.power(design)
+    if result is None:
+        return Section("Power budget", [TextItem("The design has no [power] table.")])
+    budget, paper = result
+    items = [FigureItem("Power budget", waterfall_figure(budget),
+                        "From the DC supply to every joint unit's load."),
+             PreItem(budget_text(budget, f"at {budget.supply_voltage:g} V"))]
+    if paper is not None:
+        volts, at = paper
+        items.append(TextItem(
+            f"The paper measured 7.6 W in and up to 3.6 W out. The model draws 7.6 W at a "
+            f"{volts:.2f} V supply, where it delivers {at.delivered_power:.2f} W "
+            f"({100 * at.efficiency:.1f} %); at the design's {budget.supply_voltage:g} V it "
+            f"draws {budget.supply_power:.1f} W: with linear regulators the supply sets "
+            "the input power and the surplus becomes heat."))
+    return Section("Power budget", items)
+
+
+def build_document(design: Design, progress: bool = True, calibration=()) -> Document:
+    """Run every study of ``design`` and collect the report (see :func:`_build`).
+
+    Warnings raised by the studies are collected and listed in the report's last section
+    instead of being printed.
+
+    Parameters
+    ----------
+    design : Design
+        The design (calibrated already if its file asks; pass the fit's notes as
+        ``calibration``).
+    progress : bool, optional
+        Show a progress bar over the report's sections on stderr.
+    calibration : sequence of str, optional
+        Lines describing a calibration fit, shown with the assumptions.
+
+    Returns
+    -------
+    Document
+    """
+    import warnings
+
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        document = _build(design, progress, calibration)
+    messages = list(dict.fromkeys(str(w.message) for w in caught))
+    if messages:
+        document.sections[-1].items.append(PreItem("Warnings raised while computing:\n\n"
+                                                   + "\n\n".join(messages)))
+    return document
+
+
+def _build(design: Design, progress: bool, calibration) -> Document:
+    """The sections of the report, in order (arguments as :func:`build_document`)."""
+    from tqdm import tqdm
+
+    from wptskin.link import Link, coil_parameters, link_summary
+    from wptskin.report import posture_figures
+    from wptskin.report.field_figure import field_figure
+    from wptskin.report.geometry_figure import geometry_figure
+    from wptskin.report.study_figures import width_figure
+    from wptskin.report.tables import link_table, paper_comparison_table, study_table
+
+    steps = ["summary", "geometry", "coils", "width", "distance", "bending", "objects",
+             "fitting", "gait", "measurements", "power"]
+    bar = tqdm(total=len(steps), desc="report", unit="section", disable=not progress)
+
+    def done(section):
+        bar.update(1)
+        return section
+
+    sections = []
+    summary = link_summary(design, Link.from_design(design))
+    sections.append(done(_summary(design, summary)))
+    sections.append(done(Section("Geometry and field", [
+        FigureItem("Coils", geometry_figure(design), "Top view, side view, RX detail and "
+                   "a true-scale section."),
+        FigureItem("Magnetic field of the TX", field_figure(design),
+                   "|B| for 1 A in the TX: the section through the first RX and the RX "
+                   "plane.")])))
+    params = coil_parameters(design)
+    sections.append(done(Section("Coils against the paper", [
+        table_item(paper_comparison_table(params, design, studies.PAPER_MEASURED),
+                   "The paper's RX Q is omega L / R of its measured L and R. Measured "
+                   "values include leads, contacts and capacitor ESR that a wire model "
+                   "lacks; see the README's table of the paper's coils."),
+        table_item(link_table(summary, design))])))
+    rows = studies.width(design)
+    sections.append(done(Section("Coil width", [
+        FigureItem("Efficiency against the TX width", width_figure(rows)),
+        TableItem("Efficiency against the TX width", ["width", "without motors",
+                                                      "with motors"],
+                  [[f"{100 * w:g} cm", f"{100 * a:.2f} %",
+                    "-" if np.isnan(b) else f"{100 * b:.2f} %"] for w, a, b in rows])])))
+    experiment_rows = studies.paper_experiment_rows(design)
+    caption = ("The model's maximum efficiency of the two-port the paper's VNA measured "
+               "(drive loop to unit 1's RX) at the design frequency.")
+    sections.append(done(_experiment_section("Distance", "distance", experiment_rows,
+                                             caption)))
+    bend = studies.bending_rows(design)
+    sections.append(done(Section("Bending", [
+        FigureItem("Efficiency against bending radius",
+                   posture_figures.bending_figure(bend, design)),
+        table_item(study_table([r.name for r in bend], [r.result for r in bend], design,
+                               "bending: S and C shapes and straight"))])))
+    sections.append(done(_experiment_section("Nearby objects", "objects", experiment_rows,
+                                             caption)))
+    fit = studies.fitting(design)
+    sections.append(done(Section("Serpentine fitting", [
+        FigureItem("Arc-chain fit of the serpenoid", posture_figures.fitting_figure(fit)),
+        PreItem(fit.format_table())])))
+    phases, results = studies.gait(design)
+    sections.append(done(Section("Coupling over a gait", [
+        FigureItem("Serpentine cycle", posture_figures.gait_figure(phases, results, design)),
+        table_item(study_table([f"{np.degrees(p):.0f} deg" for p in phases], results,
+                               design, "serpentine gait"))])))
+    sections.append(done(_measurements(design)))
+    sections.append(done(_power(design)))
+    text = ""
+    if design.source and os.path.exists(design.source):
+        with open(design.source, encoding="utf-8") as handle:
+            text = handle.read()
+    notes = list(calibration) + list(Link.from_design(design).calibration_notes)
+    sections.append(Section("Assumptions and calibration", [
+        PreItem("\n\n".join(assumptions(text)) or "The design file marks no assumptions."),
+        PreItem("\n".join(notes) if notes else "No calibration.")]))
+    bar.close()
+    provenance = {**_versions(), "design file": str(design.source),
+                  "design sha256": str(design.sha256),
+                  "written": datetime.datetime.now(datetime.UTC).strftime(
+                      "%Y-%m-%d %H:%M UTC")}
+    return Document(f"wptskin design report: {design.name}",
+                    design.description or "", sections, provenance)
+
+
+def write_design_report(design: Design, directory, pdf: bool = True, progress: bool = True,
+                        calibration=()):
+    """Build the report of ``design`` and write ``index.html`` (and ``report.pdf``).
+
+    Returns
+    -------
+    list of pathlib.Path
+        The files written.
+    """
+    document = build_document(design, progress, calibration)
+    return write_report(document, directory, pdf=pdf)
+
+
