@@ -30,10 +30,14 @@ ALLOWED = {
     "synthetic": {"leaves", "bending", "design", "iotools", "link", "ports"},
     "ingest": {"leaves", "extract", "iotools"},
     "report": {"leaves", "geometry", "em", "circuit", "design", "link", "posture",
-               "bending", "extract"},
+               "bending", "extract", "studies", "ingest", "iotools", "ports", "synthetic",
+               "power"},
+    "sweep": {"leaves", "design", "link", "iotools", "circuit", "geometry"},
+    "studies": {"leaves", "bending", "design", "environment", "extract", "ports",
+                "synthetic", "power", "posture"},
     "cli": {"leaves", "iotools", "report", "design", "link", "circuit", "posture",
             "bending", "environment", "calibrate", "extract", "ingest", "ports",
-            "synthetic", "power", "power_gait", "power_spice"},
+            "synthetic", "power", "power_gait", "power_spice", "sweep", "studies"},
 }
 LEAVES = {"units", "errors", "_validate", "constants", "__init__"}
 
