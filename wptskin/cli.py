@@ -420,6 +420,38 @@ def _report(args) -> dict:
             "json": {"design": design.name, "written": [str(p) for p in paths]}}
 
 
+def _study(args) -> dict:
+    from pathlib import Path
+
+    from wptskin.report.build import section
+    from wptskin.report.document import FigureItem, TableItem
+    from wptskin.report.geometry_figure import save_figure
+
+    design = _read(args)
+    part = section(design, args.study)
+    lines, written = [f"{design.name}: {part.title}"], []
+    figures = [item for item in part.items if isinstance(item, FigureItem)]
+    for item in part.items:
+        if isinstance(item, TableItem):
+            cells = [item.columns, *item.rows]
+            widths = [max(len(str(r[i])) for r in cells) for i in range(len(item.columns))]
+            lines += ["", item.title, ""] + ["  ".join(str(c).ljust(w) for c, w in zip(
+                row, widths, strict=True)).rstrip() for row in cells]
+        elif not isinstance(item, FigureItem):
+            lines += ["", item.text]
+    if args.output:
+        out = Path(args.output)
+        for i, item in enumerate(figures):
+            target = out if len(figures) == 1 else out.with_name(
+                f"{out.stem}_{i + 1}{out.suffix}")
+            written.append(save_figure(item.figure, target))
+    lines += [f"wrote {p}" for p in written]
+    return {"text": "\n".join(lines), "json": {
+        "design": design.name, "study": args.study, "written": [str(p) for p in written],
+        "tables": [{"title": t.title, "columns": t.columns, "rows": t.rows}
+                   for t in part.items if isinstance(t, TableItem)]}}
+
+
 def _quantity(dimension: str, option: str):
     """An argparse type: a number with a unit (or plain SI), converted to SI."""
     from wptskin.units import to_si
@@ -525,6 +557,14 @@ def _parser() -> argparse.ArgumentParser:
                      "plane.", figure=True)
     field.add_argument("--current", type=_quantity("current", "--current"), default=1.0,
                        help="TX current amplitude, e.g. '1 A' (default 1 A)")
+    study = _command(commands, "study", _study, "run one of the report's studies",
+                     "Run one named study of the design and print its table(s): summary, "
+                     "geometry, coils, width, distance, bending, objects, fitting, gait, "
+                     "measurements, power.")
+    study.add_argument("study", choices=("summary", "geometry", "coils", "width",
+                                         "distance", "bending", "objects", "fitting", "gait",
+                                         "measurements", "power"), help="the study")
+    study.add_argument("-o", "--output", help="write its figure (several: NAME_1, NAME_2)")
     report = _command(commands, "report", _report, "write the design report (HTML, PDF)",
                       "Run every study of the design (geometry, field, coils against the "
                       "paper, link, width, distance, bending, objects, fitting, gait, "

@@ -86,3 +86,27 @@ def test_cli_report_writes_to_reports_design_by_default(tmp_path, monkeypatch, c
     assert main(["report", str(KANADA), "--no-pdf"]) == 0
     assert calls[0][1] == Path("reports") / "kanada2025" and calls[0][2]["pdf"] is False
     assert "wrote reports/kanada2025/index.html" in capsys.readouterr().out
+
+
+def test_cli_study_runs_one_section(tmp_path, capsys):
+    out = tmp_path / "power.png"
+    assert main(["study", str(KANADA), "power", "-o", str(out)]) == 0
+    text = capsys.readouterr().out
+    assert text.startswith("kanada2025: Power budget") and "DC supply" in text
+    assert out.stat().st_size > 10_000
+    assert main(["study", str(KANADA), "coils", "--json"]) == 0
+    import json
+
+    data = json.loads(capsys.readouterr().out)
+    assert data["tables"][0]["columns"][1:] == ["TX model", "TX paper", "RX model",
+                                                 "RX paper"]
+
+
+def test_cli_study_names_are_the_report_sections():
+    from wptskin.cli import _parser
+    from wptskin.report.build import SECTIONS
+
+    commands = next(a for a in _parser()._actions if getattr(a, "choices", None)
+                    and "study" in a.choices)
+    study = next(a for a in commands.choices["study"]._actions if a.dest == "study")
+    assert list(study.choices) == list(SECTIONS)

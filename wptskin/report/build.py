@@ -29,7 +29,7 @@ from wptskin.report.document import (
     write_report,
 )
 
-__all__ = ["build_document", "write_design_report", "assumptions"]
+__all__ = ["build_document", "write_design_report", "assumptions", "section", "SECTIONS"]
 
 
 def assumptions(text: str) -> list[str]:
@@ -192,81 +192,162 @@ def build_document(design: Design, progress: bool = True, calibration=()) -> Doc
     return document
 
 
-def _build(design: Design, progress: bool, calibration) -> Document:
-    """The sections of the report, in order (arguments as :func:`build_document`)."""
-    from tqdm import tqdm
+_CAPTION = ("The model's maximum efficiency of the two-port the paper's VNA measured "
+            "(drive loop to unit 1's RX) at the design frequency.")
 
-    from wptskin.link import Link, coil_parameters, link_summary
-    from wptskin.report import posture_figures
+
+class _Memo:
+    """Results shared by several sections of one report (computed once)."""
+
+    def __init__(self, design: Design):
+        self.design = design
+        self._cache = {}
+
+    def get(self, name, compute):
+        if name not in self._cache:
+            self._cache[name] = compute()
+        return self._cache[name]
+
+    @property
+    def summary(self):
+        from wptskin.link import Link, link_summary
+
+        return self.get("summary", lambda: link_summary(self.design,
+                                                        Link.from_design(self.design)))
+
+    @property
+    def experiments(self):
+        return self.get("experiments", lambda: studies.paper_experiment_rows(self.design))
+
+
+def _geometry(memo: _Memo) -> Section:
     from wptskin.report.field_figure import field_figure
     from wptskin.report.geometry_figure import geometry_figure
-    from wptskin.report.study_figures import width_figure
-    from wptskin.report.tables import link_table, paper_comparison_table, study_table
 
-    steps = ["summary", "geometry", "coils", "width", "distance", "bending", "objects",
-             "fitting", "gait", "measurements", "power"]
-    bar = tqdm(total=len(steps), desc="report", unit="section", disable=not progress)
-
-    def done(section):
-        bar.update(1)
-        return section
-
-    sections = []
-    summary = link_summary(design, Link.from_design(design))
-    sections.append(done(_summary(design, summary)))
-    sections.append(done(Section("Geometry and field", [
+    design = memo.design
+    return Section("Geometry and field", [
         FigureItem("Coils", geometry_figure(design), "Top view, side view, RX detail and "
                    "a true-scale section."),
         FigureItem("Magnetic field of the TX", field_figure(design),
                    "|B| for 1 A in the TX: the section through the first RX and the RX "
-                   "plane.")])))
-    params = coil_parameters(design)
-    sections.append(done(Section("Coils against the paper", [
-        table_item(paper_comparison_table(params, design, studies.PAPER_MEASURED),
+                   "plane.")])
+
+
+def _coils(memo: _Memo) -> Section:
+    from wptskin.link import coil_parameters
+    from wptskin.report.tables import link_table, paper_comparison_table
+
+    design = memo.design
+    return Section("Coils against the paper", [
+        table_item(paper_comparison_table(coil_parameters(design), design,
+                                          studies.PAPER_MEASURED),
                    "The paper's RX Q is omega L / R of its measured L and R. Measured "
                    "values include leads, contacts and capacitor ESR that a wire model "
                    "lacks; see the README's table of the paper's coils."),
-        table_item(link_table(summary, design))])))
-    rows = studies.width(design)
-    sections.append(done(Section("Coil width", [
+        table_item(link_table(memo.summary, design))])
+
+
+def _width(memo: _Memo) -> Section:
+    from wptskin.report.study_figures import width_figure
+
+    rows = studies.width(memo.design)
+    return Section("Coil width", [
         FigureItem("Efficiency against the TX width", width_figure(rows)),
         TableItem("Efficiency against the TX width", ["width", "without motors",
                                                       "with motors"],
                   [[f"{100 * w:g} cm", f"{100 * a:.2f} %",
-                    "-" if np.isnan(b) else f"{100 * b:.2f} %"] for w, a, b in rows])])))
-    experiment_rows = studies.paper_experiment_rows(design)
-    caption = ("The model's maximum efficiency of the two-port the paper's VNA measured "
-               "(drive loop to unit 1's RX) at the design frequency.")
-    sections.append(done(_experiment_section("Distance", "distance", experiment_rows,
-                                             caption)))
+                    "-" if np.isnan(b) else f"{100 * b:.2f} %"] for w, a, b in rows])])
+
+
+def _bending(memo: _Memo) -> Section:
+    from wptskin.report import posture_figures
+    from wptskin.report.tables import study_table
+
+    design = memo.design
     bend = studies.bending_rows(design)
-    sections.append(done(Section("Bending", [
+    return Section("Bending", [
         FigureItem("Efficiency against bending radius",
                    posture_figures.bending_figure(bend, design)),
         table_item(study_table([r.name for r in bend], [r.result for r in bend], design,
-                               "bending: S and C shapes and straight"))])))
-    sections.append(done(_experiment_section("Nearby objects", "objects", experiment_rows,
-                                             caption)))
-    fit = studies.fitting(design)
-    sections.append(done(Section("Serpentine fitting", [
+                               "bending: S and C shapes and straight"))])
+
+
+def _fitting(memo: _Memo) -> Section:
+    from wptskin.report import posture_figures
+
+    fit = studies.fitting(memo.design)
+    return Section("Serpentine fitting", [
         FigureItem("Arc-chain fit of the serpenoid", posture_figures.fitting_figure(fit)),
-        PreItem(fit.format_table())])))
+        PreItem(fit.format_table())])
+
+
+def _gait(memo: _Memo) -> Section:
+    from wptskin.report import posture_figures
+    from wptskin.report.tables import study_table
+
+    design = memo.design
     phases, results = studies.gait(design)
-    sections.append(done(Section("Coupling over a gait", [
+    return Section("Coupling over a gait", [
         FigureItem("Serpentine cycle", posture_figures.gait_figure(phases, results, design)),
         table_item(study_table([f"{np.degrees(p):.0f} deg" for p in phases], results,
-                               design, "serpentine gait"))])))
-    sections.append(done(_measurements(design)))
-    sections.append(done(_power(design)))
+                               design, "serpentine gait"))])
+
+
+def _assumptions(memo: _Memo, calibration=()) -> Section:
+    from wptskin.link import Link
+
+    design = memo.design
     text = ""
     if design.source and os.path.exists(design.source):
         with open(design.source, encoding="utf-8") as handle:
             text = handle.read()
     notes = list(calibration) + list(Link.from_design(design).calibration_notes)
-    sections.append(Section("Assumptions and calibration", [
+    return Section("Assumptions and calibration", [
         PreItem("\n\n".join(assumptions(text)) or "The design file marks no assumptions."),
-        PreItem("\n".join(notes) if notes else "No calibration.")]))
-    bar.close()
+        PreItem("\n".join(notes) if notes else "No calibration.")])
+
+
+#: The report's sections in order, by name; ``wptskin study NAME`` runs one.
+SECTIONS = {
+    "summary": lambda m: _summary(m.design, m.summary),
+    "geometry": _geometry,
+    "coils": _coils,
+    "width": _width,
+    "distance": lambda m: _experiment_section("Distance", "distance", m.experiments,
+                                              _CAPTION),
+    "bending": _bending,
+    "objects": lambda m: _experiment_section("Nearby objects", "objects", m.experiments,
+                                             _CAPTION),
+    "fitting": _fitting,
+    "gait": _gait,
+    "measurements": lambda m: _measurements(m.design),
+    "power": lambda m: _power(m.design),
+}
+
+
+def section(design: Design, name: str) -> Section:
+    """One section of the report by name (a key of :data:`SECTIONS`).
+
+    Raises
+    ------
+    InputError
+        If the name is not a section.
+    """
+    from wptskin.errors import InputError
+
+    if name not in SECTIONS:
+        raise InputError(f"`study` must be one of {', '.join(SECTIONS)}; got {name!r}.")
+    return SECTIONS[name](_Memo(design))
+
+
+def _build(design: Design, progress: bool, calibration) -> Document:
+    """The sections of the report, in order (arguments as :func:`build_document`)."""
+    from tqdm import tqdm
+
+    memo = _Memo(design)
+    sections = [build(memo) for build in tqdm(list(SECTIONS.values()), desc="report",
+                                              unit="section", disable=not progress)]
+    sections.append(_assumptions(memo, calibration))
     provenance = {**_versions(), "design file": str(design.source),
                   "design sha256": str(design.sha256),
                   "written": datetime.datetime.now(datetime.UTC).strftime(
