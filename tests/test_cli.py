@@ -242,3 +242,23 @@ def test_budget_needs_a_power_table(capsys):
     fitted = KANADA.parent / "kanada2025_metal.toml"
     assert main(["budget", str(fitted)]) == 1
     assert "must have a [power] table" in capsys.readouterr().err
+
+
+def test_sweep_command_writes_netcdf_and_resumes(tmp_path, capsys):
+    import xarray as xr
+
+    sweep = tmp_path / "s.toml"
+    sweep.write_text(f'[sweep]\ndesign = "{KANADA}"\noutputs = ["joint_efficiency"]\n'
+                     '[sweep.parameters]\n"tx.width" = ["3 cm", "4 cm"]\n'
+                     'distance = ["1 cm", "2 cm"]\n')
+    out, ckpt = tmp_path / "s.nc", tmp_path / "ckpt"
+    args = ["sweep", str(sweep), "-o", str(out), "--checkpoint", str(ckpt), "--workers", "1"]
+    assert main(args) == 0
+    text = capsys.readouterr().out
+    assert "4 cases (cartesian: tx.width (2) x distance (2))" in text
+    assert "best joint efficiency" in text and out.exists()
+    first = xr.load_dataset(out, engine="h5netcdf")
+    assert first["joint_efficiency"].dims == ("tx.width", "distance")
+    assert main(args) == 0  # every case is in the checkpoint: the same result again
+    capsys.readouterr()
+    xr.testing.assert_identical(first, xr.load_dataset(out, engine="h5netcdf"))

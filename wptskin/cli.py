@@ -452,6 +452,40 @@ def _study(args) -> dict:
                    for t in part.items if isinstance(t, TableItem)]}}
 
 
+def _sweep(args) -> dict:
+    from pathlib import Path
+
+    import numpy as np
+
+    from wptskin.iotools import read_design
+    from wptskin.sweep import read_sweep, run_sweep, save_sweep
+
+    design_path, grid, outputs = read_sweep(args.sweep)
+    design = read_design(design_path)
+    ds = run_sweep(design, grid, outputs, checkpoint=args.checkpoint,
+                   scheduler=args.scheduler, workers=args.workers, progress=not args.json)
+    out = Path(args.output) if args.output else Path("reports") / (
+        Path(args.sweep).stem + ".nc")
+    path = save_sweep(ds, out)
+    lines = [f"{design.name}: {len(grid)} cases ({grid.kind}: "
+             + " x ".join(f"{n} ({len(v)})" for n, v in zip(grid.names, grid.values,
+                                                             strict=True)) + ")"]
+    if "joint_efficiency" in ds:
+        eta = ds["joint_efficiency"]
+        best = np.unravel_index(int(np.nanargmax(eta.values)), eta.shape)
+        where = ", ".join(f"{d} = {float(ds[d].values[i]):g}"
+                          for d, i in zip(eta.dims, best, strict=True) if d in ds.coords)
+        lines.append(f"best joint efficiency {100 * float(np.nanmax(eta.values)):.2f} % at "
+                     f"{where} (SI)")
+    if ds.attrs.get("failed_cases"):
+        lines.append(f"{ds.attrs['failed_cases']} cases failed (NaN; see the `error` "
+                     "variable)")
+    lines.append(f"wrote {path}")
+    return {"text": "\n".join(lines),
+            "json": {"design": design.name, "cases": len(grid), "output": str(path),
+                     "variables": sorted(ds.data_vars)}}
+
+
 def _quantity(dimension: str, option: str):
     """An argparse type: a number with a unit (or plain SI), converted to SI."""
     from wptskin.units import to_si
@@ -593,6 +627,20 @@ def _parser() -> argparse.ArgumentParser:
                         help="obstacle-aided sequence length [s]")
     budget.add_argument("--dt", type=float, default=2.0, help="obstacle-aided time step [s]")
     budget.add_argument("-o", "--output", help="draw the waterfall or the gait (.png)")
+    sweep = commands.add_parser(
+        "sweep", help="sweep design parameters (parallel, resumable)",
+        description="Run a sweep file ([sweep] table: the design, cartesian or zipped "
+        "parameters, outputs) on all local cores or a dask cluster, with checkpoints, and "
+        "save the result as netCDF (an xarray Dataset).")
+    sweep.add_argument("sweep", help="sweep file (TOML)")
+    sweep.add_argument("-o", "--output", help="netCDF file (default reports/SWEEP.nc)")
+    sweep.add_argument("--checkpoint", metavar="DIR",
+                       help="checkpoint folder: a killed sweep resumes from it")
+    sweep.add_argument("--scheduler", metavar="ADDRESS",
+                       help="a dask.distributed scheduler, e.g. tcp://10.0.0.5:8786")
+    sweep.add_argument("--workers", type=int, help="local processes (default: all cores)")
+    sweep.add_argument("--json", action="store_true", help="print the results as JSON (SI)")
+    sweep.set_defaults(run=_sweep)
     ingest = commands.add_parser(
         "ingest", help="tabulate and plot a batch of measurements",
         description="Read Touchstone files (with their sidecar TOML tags), extract L, k, Q "

@@ -1,0 +1,39 @@
+from pathlib import Path
+
+import pytest
+
+from wptskin.iotools import read_design
+from wptskin.sweep import cartesian, run_sweep
+
+ROOT = Path(__file__).parents[2]
+KANADA = ROOT / "coil_designs" / "kanada2025.toml"
+
+# The 8-case grid of the run and checkpoint tests; the subprocess of the resume test
+# builds the same one from this text.
+GRID8 = '{"tx.width": ["2 cm", "3 cm", "4 cm", "5 cm"], "distance": ["0.5 cm", "1 cm"]}'
+
+
+@pytest.fixture(scope="session")
+def design():
+    return read_design(KANADA)
+
+
+@pytest.fixture(scope="session")
+def kanada_path():
+    return KANADA
+
+
+@pytest.fixture(scope="session")
+def grid8_text():
+    return GRID8
+
+
+@pytest.fixture(scope="session")
+def grid8():
+    return cartesian(eval(GRID8))
+
+
+@pytest.fixture(scope="session")
+def serial8(design, grid8):
+    """The uninterrupted, in-process reference run of the 8-case grid."""
+    return run_sweep(design, grid8, workers=1, progress=False)

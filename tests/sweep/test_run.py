@@ -1,0 +1,151 @@
+import dataclasses
+
+import numpy as np
+import pytest
+import xarray as xr
+
+import wptskin
+from wptskin.errors import InputError, WptskinWarning
+from wptskin.sweep import (
+    OUTPUTS,
+    apply_parameters,
+    cartesian,
+    evaluate_design,
+    load_sweep,
+    run_sweep,
+    save_sweep,
+    zipped,
+)
+
+
+def test_dataset_layout(design, grid8, serial8):
+    ds = serial8
+    assert ds.sizes == {"tx.width": 4, "distance": 2, "unit": 3}
+    assert list(ds.data_vars) == [*OUTPUTS, "error"]
+    assert ds["coupling"].dims == ("tx.width", "distance", "unit")
+    assert ds["joint_efficiency"].dims == ("tx.width", "distance")
+    assert list(ds["unit"].values) == [u.name for u in design.units]
+    for name in OUTPUTS:
+        assert ds[name].attrs["units"] and ds[name].attrs["long_name"]
+        assert ds[name].dtype == np.float64
+    assert ds["tx_inductance"].attrs["units"] == "H" and ds["coupling"].attrs["units"] == "1"
+    assert ds["tx.width"].attrs["units"] == "m" and ds["distance"].attrs["units"] == "m"
+    assert ds.attrs == {"wptskin_version": wptskin.__version__, "design_name": "kanada2025",
+                        "design_sha256": design.sha256, "grid_kind": "cartesian",
+                        "grid_digest": grid8.digest(), "failed_cases": 0}
+    assert (ds["error"] == "").all()
+
+
+def test_values_are_evaluate_design_of_each_modified_design(design):
+    widths = [0.02, 0.03, 0.05]
+    ds = run_sweep(design, cartesian({"tx.width": widths}), workers=1, progress=False)
+    for width in widths:
+        expected = evaluate_design(apply_parameters(design, {"tx.width": width}))
+        row = ds.sel({"tx.width": width})
+        for name, (value, unit, dims) in expected.items():
+            assert np.array_equal(row[name].values, value)  # exact, same code path
+            assert row[name].attrs["units"] == unit and row[name].dims == dims
+
+
+def test_parallel_equals_serial(design, grid8, serial8):
+    xr.testing.assert_identical(run_sweep(design, grid8, workers=2, progress=False), serial8)
+
+
+def test_dask_local_cluster_equals_serial(design, grid8, serial8):
+    distributed = pytest.importorskip("distributed")
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=False,
+                                  dashboard_address=None) as cluster:
+        by_address = run_sweep(design, grid8, scheduler=cluster.scheduler_address,
+                               progress=False)
+        with distributed.Client(cluster) as client:
+            by_client = run_sweep(design, grid8, scheduler=client, progress=False)
+            assert client.status == "running"  # a client given is not closed
+    xr.testing.assert_identical(by_address, serial8)
+    xr.testing.assert_identical(by_client, serial8)
+
+
+def test_zipped_sweep_has_case_dimension_with_parameter_coordinates(design, serial8):
+    g = zipped({"tx.width": ["2 cm", "4 cm"], "distance": ["1 cm", "0.5 cm"]})
+    ds = run_sweep(design, g, workers=1, progress=False,
+                   outputs=["joint_efficiency", "coupling"])
+    assert ds["joint_efficiency"].dims == ("case",) and list(ds["case"].values) == [0, 1]
+    assert list(ds.data_vars) == ["joint_efficiency", "coupling", "error"]
+    assert ds["tx.width"].dims == ("case",) and ds["tx.width"].attrs["units"] == "m"
+    assert ds["joint_efficiency"].values[1] == serial8["joint_efficiency"].sel(
+        {"tx.width": ds["tx.width"].values[1], "distance": ds["distance"].values[1]}).item()
+    assert ds.attrs["grid_kind"] == "zipped"
+
+
+def test_design_file_path_and_progress_bar(capsys, kanada_path):
+    ds = run_sweep(kanada_path, cartesian({"rx.turns": [3, 4]}), workers=1, progress=True,
+                   outputs=["rx_inductance"])
+    assert ds["rx_inductance"].values[0] < ds["rx_inductance"].values[1]
+    assert "2/2" in capsys.readouterr().err
+
+
+def test_failing_case_is_nan_with_error_and_warning(design):
+    g = cartesian({"distance": ["0.5 mm", "1 cm"]})  # 0.5 mm: the wires touch
+    with pytest.warns(WptskinWarning, match=r"1 of 2 sweep cases failed.*variable `error`.*"
+                      r"case 0 \(\{'distance': 0.0005\}\).*the wires touch"):
+        ds = run_sweep(design, g, workers=1, progress=False)
+    assert np.isnan(ds["joint_efficiency"].values[0]) and np.isnan(ds["coupling"][0]).all()
+    assert ds["joint_efficiency"].values[1] == pytest.approx(0.78, rel=0.05, abs=0)
+    assert "wires touch" in ds["error"].values[0] and ds["error"].values[1] == ""
+    assert ds.attrs["failed_cases"] == 1
+
+
+def test_all_cases_failing_still_gives_a_dataset(design):
+    g = cartesian({"distance": ["0.5 mm", "1 mm"]})
+    with pytest.warns(WptskinWarning, match="2 of 2"):
+        ds = run_sweep(design, g, workers=2, progress=False, outputs=["coupling"])
+    assert ds["coupling"].shape == (2, 3) and np.isnan(ds["coupling"]).all()
+
+
+def test_netcdf_round_trip_sel_and_dataframe(tmp_path, serial8):
+    path = save_sweep(serial8, tmp_path / "out" / "sweep.nc")
+    assert sorted(p.name for p in path.parent.iterdir()) == ["sweep.nc"]  # no temp file
+    back = load_sweep(path)
+    xr.testing.assert_identical(back, serial8)
+    assert back.sel({"tx.width": 0.04, "distance": 0.01}, method="nearest")[
+        "joint_efficiency"].item() == serial8["joint_efficiency"].values[2, 1]
+    frame = back["coupling"].sel({"tx.width": 0.04}, method="nearest").to_dataframe()
+    assert frame.index.names == ["distance", "unit"] and len(frame) == 6
+    whole = back.to_dataframe()
+    assert len(whole) == 4 * 2 * 3 and "joint_efficiency" in whole.columns
+    with pytest.raises(InputError, match="must exist"):
+        load_sweep(tmp_path / "nothing.nc")
+
+
+def _no_drive_loop(design):
+    return dataclasses.replace(design, drive_loop=None)
+
+
+@pytest.mark.parametrize(("kwargs", "match"), [
+    ({"grid": {"tx.width": [0.02]}}, "`grid` must be a Grid"),
+    ({"design": 3}, "`design` must be a Design"),
+    ({"workers": 0}, "`workers` must be a whole number of at least 1"),
+    ({"workers": 2, "scheduler": "tcp://127.0.0.1:1"}, "`workers` must not be given"),
+    ({"scheduler": 42}, "`scheduler` must be a dask scheduler address"),
+    ({"outputs": ["coupling", "coupling"]}, "`outputs` must be distinct"),
+    ({"outputs": ["couplin"]}, "Did you mean `coupling`"),
+    ({"outputs": ["error"]}, "must not contain 'error'"),
+    ({"grid": cartesian({"unit.unit 7.position": [0.3]})}, "`unit.unit 7.position` must be "
+     "a sweepable parameter"),
+    ({"evaluate": lambda d: {}, "workers": 2}, "`evaluate` must be picklable"),
+    ({"evaluate": lambda d: {"x": (1.0, "1", ())}, "workers": 1, "outputs": ["y"]},
+     "`outputs` must be computed by the evaluate function"),
+])
+def test_bad_arguments(design, kwargs, match):
+    args = {"design": design, "grid": cartesian({"tx.width": [0.02, 0.03]}),
+            "progress": False, **kwargs}
+    with pytest.raises(InputError, match=match):
+        run_sweep(**args)
+
+
+def test_loop_output_needs_a_drive_loop(design):
+    bare = _no_drive_loop(design)
+    with pytest.raises(InputError, match="'loop_pair_efficiency' from a design without a "
+                       "drive loop"):
+        run_sweep(bare, cartesian({"tx.width": [0.02]}), outputs=["loop_pair_efficiency"])
+    ds = run_sweep(bare, cartesian({"tx.width": [0.02]}), workers=1, progress=False)
+    assert "loop_pair_efficiency" not in ds and "pair_efficiency" in ds

@@ -1,0 +1,34 @@
+"""Parameter sweeps of a design: grids of cases, parallel and resumable runs, netCDF.
+
+Typical use::
+
+    from wptskin.sweep import cartesian, run_sweep, save_sweep
+    ds = run_sweep("coil_designs/kanada2025.toml",
+                   cartesian({"tx.width": ["2 cm", "4 cm"], "distance": ["1 cm", "2 cm"]}),
+                   checkpoint="sweep.ckpt")
+    ds.joint_efficiency.sel({"tx.width": 0.04})
+    save_sweep(ds, "sweep.nc")
+
+- :mod:`~wptskin.sweep.parameters`: the sweepable parameters and :func:`apply_parameters`;
+- :mod:`~wptskin.sweep.grid`: :class:`Grid`, :func:`cartesian`, :func:`zipped`, sweep files
+  (:func:`read_sweep`);
+- :mod:`~wptskin.sweep.evaluate`: the default outputs (:func:`evaluate_design`);
+- :mod:`~wptskin.sweep.run`: :func:`run_sweep`, :func:`save_sweep`, :func:`load_sweep`.
+"""
+
+from wptskin.sweep.evaluate import OUTPUT_INFO, OUTPUTS, evaluate_design
+from wptskin.sweep.grid import Grid, cartesian, read_sweep, zipped
+from wptskin.sweep.parameters import (
+    PARAMETERS,
+    Parameter,
+    apply_parameters,
+    check_parameters,
+    parameter_dimension,
+    parameters_for,
+)
+from wptskin.sweep.run import design_digest, load_sweep, run_sweep, save_sweep
+
+__all__ = ["Parameter", "PARAMETERS", "parameters_for", "parameter_dimension",
+           "apply_parameters", "check_parameters", "Grid", "cartesian", "zipped",
+           "read_sweep", "OUTPUTS", "OUTPUT_INFO", "evaluate_design", "run_sweep",
+           "save_sweep", "load_sweep", "design_digest"]
