@@ -29,7 +29,6 @@ import base64
 import io
 import os
 import re
-import tempfile
 import textwrap
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
@@ -41,6 +40,7 @@ from matplotlib.backends.backend_pdf import PdfPages
 from matplotlib.figure import Figure
 
 from wptskin.errors import InputError
+from wptskin.iotools._atomic import atomic_paths
 from wptskin.report.tables import Table, _show, _tidy
 
 __all__ = ["FigureItem", "TableItem", "TextItem", "PreItem", "Section", "Document",
@@ -537,23 +537,12 @@ def safe_output_path(directory: str | os.PathLike, name: str, *,
 def _atomic(outputs: list[tuple[Path, Callable[[Path], None]]]) -> None:
     """Write every output to a temporary file beside it, then move them all into place.
 
-    On any exception every temporary file is removed and no final file is touched.
+    On any exception every temporary file is removed and no final file is touched
+    (:func:`wptskin.iotools._atomic.atomic_paths`).
     """
-    temps: list[tuple[Path, Path]] = []
-    try:
-        for path, writer in outputs:
-            fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp",
-                                       dir=path.parent)
-            os.close(fd)
-            temps.append((Path(tmp), path))
-            writer(Path(tmp))
-        for tmp, path in temps:
-            os.chmod(tmp, 0o644)  # mkstemp makes 0600; a report is meant to be read
-            os.replace(tmp, path)
-    finally:
-        for tmp, _ in temps:
-            if tmp.exists():
-                tmp.unlink()
+    with atomic_paths(*(path for path, _ in outputs)) as temps:
+        for tmp, (_, writer) in zip(temps, outputs, strict=True):
+            writer(tmp)
 
 
 def write_report(document: Document, directory: str | os.PathLike,

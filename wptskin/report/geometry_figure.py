@@ -7,7 +7,6 @@ touches global state or needs a display.
 from __future__ import annotations
 
 import os
-import tempfile
 from pathlib import Path
 
 import numpy as np
@@ -16,6 +15,7 @@ from matplotlib.patches import Circle
 
 from wptskin.design import Design
 from wptskin.geometry import Filament
+from wptskin.iotools._atomic import atomic_path
 from wptskin.units import format_quantity
 
 __all__ = ["geometry_figure", "save_figure", "plane_crossings"]
@@ -154,15 +154,8 @@ def save_figure(fig: Figure, path: str | os.PathLike, dpi: int = 150) -> Path:
         The path written.
     """
     path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.stem}-", suffix=path.suffix, dir=path.parent)
-    os.close(fd)
-    try:
+    with atomic_path(path) as tmp:
         fig.savefig(tmp, dpi=dpi)
-        os.replace(tmp, path)
-    finally:
-        if os.path.exists(tmp):
-            os.remove(tmp)
     return path
 
 
