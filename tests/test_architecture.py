@@ -39,7 +39,7 @@ ALLOWED = {
             "bending", "environment", "calibrate", "extract", "ingest", "ports",
             "synthetic", "power", "power_gait", "power_spice", "sweep", "studies"},
 }
-LEAVES = {"units", "errors", "_validate", "constants", "__init__"}
+LEAVES = {"units", "errors", "_validate", "constants", "_display", "__init__"}
 
 
 def layer_of(module: str) -> str:

@@ -16,6 +16,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from wptskin._display import Display
 from wptskin.design import Design
 from wptskin.errors import InputError
 from wptskin.link import Link, drive_configuration, link_summary
@@ -26,8 +27,8 @@ __all__ = ["PostureResult", "posture_result", "fixed_tuning", "StudyRow", "bendi
            "PAPER_OBSTACLE_SPEED"]
 
 
-@dataclass(frozen=True)
-class PostureResult:
+@dataclass(frozen=True, repr=False)
+class PostureResult(Display):
     """A design's link in one posture.
 
     Attributes
@@ -121,8 +122,8 @@ def posture_result(design: Design, backbone=None, placement: str = "top",
 PAPER_RADII = (0.03, 0.06, 0.09)
 
 
-@dataclass(frozen=True)
-class StudyRow:
+@dataclass(frozen=True, repr=False)
+class StudyRow(Display):
     """One posture of a study: its name and the result."""
 
     name: str

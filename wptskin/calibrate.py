@@ -36,6 +36,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.optimize import least_squares
 
+from wptskin._display import Display
 from wptskin.design import FIT_PARAMETERS, Calibration, Design
 from wptskin.errors import InputError
 from wptskin.extract import network_arrays
@@ -47,8 +48,8 @@ __all__ = ["FIT_PARAMETERS", "CalibrationFit", "fit_calibration", "calibrated_de
            "distance_shifted"]
 
 
-@dataclass(frozen=True)
-class CalibrationFit:
+@dataclass(frozen=True, repr=False)
+class CalibrationFit(Display):
     """The fitted parameters, their errors, and the model before and after.
 
     Attributes
@@ -78,6 +79,9 @@ class CalibrationFit:
     at_bound : tuple of str
         Parameters that ended on a bound (their errors mean little).
     """
+
+    _display_fields = ("source", "ports", "values", "residual_before", "residual_after",
+                       "at_bound")
 
     design: Design
     link: Link

@@ -14,14 +14,15 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from wptskin._display import Display
 from wptskin.design import Design
 from wptskin.link import Link, drive_configuration, link_summary
 
 __all__ = ["MetalEffect", "metal_effects", "width_study", "pipe_study", "ferrite_study"]
 
 
-@dataclass(frozen=True)
-class MetalEffect:
+@dataclass(frozen=True, repr=False)
+class MetalEffect(Display):
     """The link with one set of conducting objects present.
 
     Attributes

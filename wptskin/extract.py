@@ -40,6 +40,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from wptskin import _validate
+from wptskin._display import Display
 from wptskin.circuit import max_efficiency_z
 from wptskin.errors import InputError
 
@@ -54,8 +55,8 @@ DESIGN_FREQUENCY = 6.78e6
 # ------------------------------------------------------------------ results
 
 
-@dataclass(frozen=True)
-class OnePortResult:
+@dataclass(frozen=True, repr=False)
+class OnePortResult(Display):
     """L, R and Q of one port versus frequency.
 
     Attributes
@@ -97,8 +98,8 @@ class OnePortResult:
         return self.frequency[self.unphysical]
 
 
-@dataclass(frozen=True)
-class SeriesResonanceFit:
+@dataclass(frozen=True, repr=False)
+class SeriesResonanceFit(Display):
     """A series R-L-C fitted to one port, Z = R + j(omega L - 1/(omega C)).
 
     Attributes
@@ -130,8 +131,8 @@ class SeriesResonanceFit:
     n_points: int
 
 
-@dataclass(frozen=True)
-class TwoPortResult:
+@dataclass(frozen=True, repr=False)
+class TwoPortResult(Display):
     """Self and mutual impedances, M, k, Q and maximum efficiency of a two-port.
 
     Attributes
@@ -216,8 +217,8 @@ class TwoPortResult:
         return self.frequency[self.masked]
 
 
-@dataclass(frozen=True)
-class PointEstimate:
+@dataclass(frozen=True, repr=False)
+class PointEstimate(Display):
     """Values at one frequency from local polynomial least-squares fits.
 
     Attributes

@@ -18,6 +18,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from wptskin import extract
+from wptskin._display import Display
 from wptskin.errors import InputError, WptskinWarning
 from wptskin.iotools import read_touchstone
 from wptskin.iotools.sidecar import Sidecar, read_sidecar, sidecar_path
@@ -26,8 +27,8 @@ __all__ = ["IngestedFile", "ingest", "summary_rows", "spectrum_rows", "experimen
            "SUMMARY_COLUMNS", "SPECTRUM_COLUMNS"]
 
 
-@dataclass(frozen=True)
-class IngestedFile:
+@dataclass(frozen=True, repr=False)
+class IngestedFile(Display):
     """One measurement file, its tags and what was extracted from it.
 
     Attributes

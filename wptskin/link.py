@@ -15,6 +15,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from wptskin import _validate
+from wptskin._display import Display
 from wptskin.circuit.efficiency import max_efficiency_z
 from wptskin.circuit.impedance import coil_impedance, with_capacitors
 from wptskin.circuit.network import network_efficiency, network_max_efficiency
@@ -247,8 +248,8 @@ class Link:
         return tuple(notes)
 
 
-@dataclass(frozen=True)
-class CoilParameters:
+@dataclass(frozen=True, repr=False)
+class CoilParameters(Display):
     """Lumped parameters of the coils of a design at one frequency.
 
     Attributes
@@ -326,8 +327,8 @@ def _frequencies(frequency) -> np.ndarray:
     return np.atleast_1d(_validate.frequencies(frequency, positive=True)).reshape(-1)
 
 
-@dataclass(frozen=True)
-class LinkSummary:
+@dataclass(frozen=True, repr=False)
+class LinkSummary(Display):
     """What the link of a design achieves at its frequency.
 
     Attributes
@@ -369,6 +370,9 @@ class LinkSummary:
         With E-series capacitors: the maximum efficiency with exact capacitors minus the
         efficiency with the rounded ones at the same (exact-optimal) loads [1].
     """
+
+    _display_fields = ("joint_efficiency", "loop_joint_efficiency", "pair_efficiency",
+                       "loop_pair_efficiency", "pair_load", "band", "rounding_cost")
 
     parameters: CoilParameters
     capacitances: dict
@@ -453,8 +457,8 @@ def link_summary(design: Design, link: Link | None = None) -> LinkSummary:
 BAND_TOLERANCE = 0.01
 
 
-@dataclass(frozen=True)
-class DriveConfiguration:
+@dataclass(frozen=True, repr=False)
+class DriveConfiguration(Display):
     """Who is driven, who is loaded, and what terminates the rest, over frequencies.
 
     Attributes

@@ -29,6 +29,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.optimize import least_squares
 
+from wptskin._display import Display
 from wptskin.circuit.amplifier import AmplifierLoss, amplifier_loss, fundamental_amplitude
 from wptskin.circuit.rectifier import RectifierPoint, bridge_rectifier
 from wptskin.circuit.regulator import RegulatorPoint, regulator_point
@@ -41,8 +42,8 @@ __all__ = ["UnitPower", "PowerBudget", "Chain", "unit_demand", "operating_point"
            "supply_for_power"]
 
 
-@dataclass(frozen=True)
-class UnitPower:
+@dataclass(frozen=True, repr=False)
+class UnitPower(Display):
     """One joint unit's share of the budget.
 
     Attributes
@@ -76,8 +77,8 @@ class UnitPower:
     browned_out: bool
 
 
-@dataclass(frozen=True)
-class PowerBudget:
+@dataclass(frozen=True, repr=False)
+class PowerBudget(Display):
     """Where every watt goes, at one operating point (SI units).
 
     Attributes
@@ -103,6 +104,9 @@ class PowerBudget:
     residual : float
         Largest relative mismatch of the rectifier currents at the solution.
     """
+
+    _display_fields = ("supply_voltage", "supply_power", "delivered_power", "efficiency",
+                       "amplifier_output_power", "metal_loss", "units", "residual")
 
     supply_voltage: float
     supply_power: float

@@ -25,6 +25,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from wptskin._display import Display
 from wptskin.bending import gait_postures, obstacle_postures
 from wptskin.design import Design
 from wptskin.errors import InputError
@@ -37,8 +38,8 @@ __all__ = ["GaitPower", "gait_power", "GAIT_PERIOD"]
 GAIT_PERIOD = 8.0
 
 
-@dataclass(frozen=True)
-class GaitPower:
+@dataclass(frozen=True, repr=False)
+class GaitPower(Display):
     """Power and charge of every joint unit over a gait (SI units).
 
     Attributes
@@ -63,6 +64,9 @@ class GaitPower:
     browned_out : ndarray, shape (T, N), bool
         The load was not fully supplied (cell empty and link short).
     """
+
+    _display_fields = ("gait", "times", "names", "board_input", "load", "charge",
+                       "browned_out")
 
     gait: str
     times: np.ndarray

@@ -30,6 +30,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from wptskin import _validate
+from wptskin._display import Display
 from wptskin.circuit.parts import ClassDAmplifier
 
 __all__ = ["fundamental_amplitude", "AmplifierLoss", "amplifier_loss"]
@@ -40,8 +41,8 @@ def fundamental_amplitude(amplifier: ClassDAmplifier, supply_voltage: float) -> 
     return (2.0 if amplifier.bridge == "half" else 4.0) / np.pi * float(supply_voltage)
 
 
-@dataclass(frozen=True)
-class AmplifierLoss:
+@dataclass(frozen=True, repr=False)
+class AmplifierLoss(Display):
     """The amplifier's losses [W] at one operating point.
 
     Attributes

@@ -2,7 +2,7 @@ r"""The full-bridge rectifier fed by a series-tuned receiver.
 
 A series-tuned RX forces a nearly sinusoidal current i(t) = I_p sin(wt) into the bridge;
 two diodes conduct in each half cycle and the capacitor-filtered output holds V_dc, so
-the bridge's input voltage is the square-like wave sign(i) (V_dc + 2 v_d(|i|)). Then
+the bridge's input voltage is the square-like wave sign(i) (V_dc + 2 v_d(|i|)). Then::
 
     I_dc = 2 I_p / pi,
     V_1 = (2 / pi) int_0^pi (V_dc + 2 v_d(I_p sin t)) sin t dt
@@ -32,6 +32,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from wptskin._display import Display
 from wptskin.circuit.parts import Diode
 from wptskin.errors import InputError
 
@@ -42,8 +43,8 @@ _THETA = (_NODES + 1) * np.pi / 2  # nodes on (0, pi)
 _W = _WEIGHTS * np.pi / 2
 
 
-@dataclass(frozen=True)
-class RectifierPoint:
+@dataclass(frozen=True, repr=False)
+class RectifierPoint(Display):
     """The bridge at one DC operating point.
 
     Attributes

@@ -20,6 +20,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from wptskin import _validate
+from wptskin._display import Display
 from wptskin.circuit.parts import LinearRegulator
 
 __all__ = ["RegulatorPoint", "regulator_point", "dropout_voltage", "ground_current",
@@ -46,8 +47,8 @@ def minimum_input_voltage(regulator: LinearRegulator, output_current: float) -> 
     return regulator.output_voltage + dropout_voltage(regulator, output_current)
 
 
-@dataclass(frozen=True)
-class RegulatorPoint:
+@dataclass(frozen=True, repr=False)
+class RegulatorPoint(Display):
     """The regulator at one operating point (SI units).
 
     Attributes

@@ -148,6 +148,10 @@ the resonant TX carries hundreds of volts): it detunes the coil through its stra
 capacitance and adds a dielectric loss, which needs an electric model of the coil (its
 self-capacitance, as in :mod:`wptskin.link`), not this magnetic one.
 
+The generalised reflection coefficient is computed by the stable recursion of Chew
+[2]_; the image part is Neumann's formula [3]_ and, over a perfect conductor, Maxwell's
+loop and its image [4]_.
+
 References
 ----------
 .. [1] C. V. Dodd, W. E. Deeds, "Analytical solutions to eddy-current probe-coil
@@ -272,7 +276,7 @@ def _omega(frequency) -> float:
 def _reflection(lam, omega, thickness, sigma, mu):
     """TE reflection coefficient of the stack at spatial frequencies ``lam`` [1/m] (kernel).
 
-    The generalised reflection coefficient from the bottom up (Chew [2]_):
+    The generalised reflection coefficient from the bottom up (Chew [2]):
     ``G_{i-1} = (r_{i-1,i} + G_i e_i) / (1 + r_{i-1,i} G_i e_i)``, ``e_i =
     exp(-2 lambda_i d_i)`` (|e_i| <= 1, so nothing overflows), with the interface
     coefficients ``r_ij = (mu_j lambda_i - mu_i lambda_j) / (mu_j lambda_i + mu_i
@@ -329,14 +333,14 @@ def reflection_coefficient(lam, frequency, layers):
 
     Notes
     -----
-    For one half-space (Dodd and Deeds [1]_)
+    For one half-space (Dodd and Deeds [1])
 
     .. math::
 
         R = \frac{\mu_r\lambda - \lambda_1}{\mu_r\lambda + \lambda_1},
         \qquad \lambda_1 = \sqrt{\lambda^2 + j\omega\mu_0\mu_r\sigma};
 
-    for a stack, the generalised reflection coefficient from the bottom up (Chew [2]_,
+    for a stack, the generalised reflection coefficient from the bottom up (Chew [2],
     the transmission-line analogy with admittances ``lambda_i / mu_i``),
 
     .. math::
@@ -562,7 +566,7 @@ def halfspace_kernel(rho, height, frequency, layers):
     with ``R_s = R(1/H)``; the remainder by composite Gauss-Legendre quadrature in
     ``lambda`` (and, for many ``rho``, a Chebyshev table in ``asinh(rho / H)``), relative
     accuracy about ``1e-13`` of ``K``. A constant ``R`` (a non-conducting half-space) gives
-    ``R / sqrt(rho^2 + H^2)`` (Dodd and Deeds [1]_).
+    ``R / sqrt(rho^2 + H^2)`` (Dodd and Deeds [1]).
 
     Examples
     --------
@@ -765,8 +769,8 @@ def halfspace_impedance(filaments, frequency, layers, surface=0.0, *, order=GAUS
     R(1/H_min)``, and the sum over Gauss-Legendre points on the straight segments and the
     true arcs (no polygon error). The split and the accuracy (about ``1e-10`` relative)
     are described in the module notes. A perfect conductor gives ``dL = -M(a, b')``, a
-    non-conducting magnetic half-space ``dL = R M(a, b')`` (Dodd and Deeds [1]_; Maxwell
-    [4]_ for the image).
+    non-conducting magnetic half-space ``dL = R M(a, b')`` (Dodd and Deeds [1]; Maxwell
+    [4] for the image).
 
     Examples
     --------

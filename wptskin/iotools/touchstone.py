@@ -35,6 +35,7 @@ from typing import Any
 
 import numpy as np
 
+from wptskin._display import Display
 from wptskin.errors import FileFormatError, InputError, WptskinWarning
 
 __all__ = ["Measurement", "read_touchstone"]
@@ -50,8 +51,8 @@ _FORMATS = ("ri", "ma", "db")
 _EXTENSION = re.compile(r"\.([sSyYzZhHgG])(\d+)[pP]$")
 
 
-@dataclass(frozen=True, eq=False)
-class Measurement:
+@dataclass(frozen=True, eq=False, repr=False)
+class Measurement(Display):
     """A Touchstone measurement, checked and loaded.
 
     Attributes
