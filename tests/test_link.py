@@ -174,3 +174,25 @@ def test_e_series_capacitors_and_their_cost(tmp_path):
     assert 0 < summary.rounding_cost < summary.loop_joint_efficiency
     exact = link_summary(read_design(KANADA))
     assert exact.rounding_cost is None
+
+
+@pytest.mark.parametrize("tuning", ["series", "parallel"])
+def test_a_pair_is_the_tx_with_that_rx_alone(tuning):
+    # "alone" means the other receivers removed, not left open: a parallel-tuned coil
+    # with an open port is a resonant loop that would absorb power. Independent check:
+    # the same design with only that unit.
+    import dataclasses
+
+    from wptskin.link import link_summary
+
+    base = read_design(KANADA)
+    design = dataclasses.replace(base, tuning=dataclasses.replace(base.tuning, rx=tuning))
+    full = link_summary(design)
+    for k, unit in enumerate(design.units):
+        single = dataclasses.replace(design, units=(unit,), power=None)
+        alone = link_summary(single)
+        assert full.pair_efficiency[k] == pytest.approx(alone.pair_efficiency[0],
+                                                        rel=1e-9, abs=0)
+        assert full.loop_pair_efficiency[k] == pytest.approx(
+            alone.loop_pair_efficiency[0], rel=1e-9, abs=0)
+    assert np.all(full.pair_efficiency > 0.6)

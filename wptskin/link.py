@@ -206,17 +206,26 @@ class Link:
                 caps[kind][i] = value
         return caps
 
-    def impedance(self, frequency, without=(), exact: bool = False) -> np.ndarray:
+    def impedance(self, frequency, without=(), exact: bool = False, only=None
+                  ) -> np.ndarray:
         """Port impedance matrix with the design's capacitors, shape (F, n, n) [ohm].
 
         ``without``: coil indices whose tuning capacitors are left out (a resonator whose
-        capacitor is its termination); ``exact``: capacitors not rounded to an E-series.
+        capacitor is its termination); ``exact``: capacitors not rounded to an E-series;
+        ``only``: the coil indices to keep, the others *removed* (not merely left open,
+        which for a parallel-tuned coil would leave a resonant loop that absorbs power);
+        the result is then (F, len(only), len(only)), in the order given.
         """
         freq = _frequencies(frequency)
         caps = self.capacitances(exact)
         for i in without:
             caps["series"][i] = caps["parallel"][i] = 0.0
-        return with_capacitors(freq, self.coil_impedance(freq), **caps)
+        z = self.coil_impedance(freq)
+        if only is not None:
+            keep = list(only)
+            z = z[:, keep][:, :, keep]
+            caps = {kind: values[keep] for kind, values in caps.items()}
+        return with_capacitors(freq, z, **caps)
 
     @property
     def calibration_notes(self) -> tuple[str, ...]:
@@ -414,15 +423,16 @@ def link_summary(design: Design, link: Link | None = None) -> LinkSummary:
     f0 = np.array([design.frequency])
     direct = drive_configuration(link, f0, via_loop=False)
     z = direct.z[0]
-    pairs = [max_efficiency_z(z[np.ix_([0, i], [0, i])]) for i in direct.loaded]
+    rx = link.indices("rx")
+    pairs = [max_efficiency_z(link.impedance(f0, only=[0, i])[0]) for i in rx]
     joint = network_max_efficiency(z, 0, direct.loaded)
     used = drive_configuration(link, f0, via_loop=bool(link.indices("drive")))
     best = used.optimum()
     loop_pairs = loop_joint = None
     if used.via_loop:
-        tx, zz = 0, used.z[0]
+        tx = 0
         loop_pairs = np.array([float(network_max_efficiency(
-            zz[np.ix_([tx, i, used.driven], [tx, i, used.driven])], 2, [1],
+            link.impedance(f0, without=[tx], only=[tx, i, used.driven])[0], 2, [1],
             {0: used.terminations_at(0)[tx]}).efficiency) for i in used.loaded])
         loop_joint = float(best.efficiency)
     load_eff = load_split = z_in = None
