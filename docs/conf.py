@@ -22,13 +22,13 @@ extensions = [
     "sphinx.ext.autodoc",
     "sphinx.ext.autosummary",
     "sphinx.ext.mathjax",
+    "sphinx-mathjax-offline",  # MathJax shipped with the pages: equations render offline
     "sphinx.ext.viewcode",
     "numpydoc",
     "sphinx_gallery.gen_gallery",
 ]
 
-# Offline: no intersphinx, no remote images; MathJax is loaded by the reader's browser
-# only when a page has equations (the build itself needs no network).
+# Offline: no intersphinx, no remote images, MathJax copied into the build.
 autosummary_generate = True
 autosummary_ignore_module_all = False  # document what each module's __all__ lists
 autosummary_imported_members = False

@@ -16,7 +16,8 @@ voltages V_dc,k the rectifiers are admittances Y_k = 1 / R_ac,k + j omega C_j,k
 is a source V_1 behind R_path at the driven coil; the TX, when a drive loop feeds it, is
 closed by its capacitor; solving (Z + Z_terminations) I = V gives the current through
 each R_ac,k, which must equal the diodes' peak current pi I_dc,k / 2. The N equations in
-the N voltages are solved by scipy's ``root`` (Powell's hybrid method). A unit whose
+the N voltages are solved by scipy's ``least_squares`` (trust-region reflective, the
+voltages bounded to [0, 10 V_in,max] of the regulator). A unit whose
 V_dc,k is below the regulator's V_out + V_do is *browned out*; above V_in,max it is out of
 regulation too.
 """
