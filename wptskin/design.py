@@ -244,6 +244,43 @@ class PowerSpec:
         _validate.positive(self.filter_capacitance, "filter_capacitance", "capacitance")
 
 
+@dataclass(frozen=True)
+class OptimiseSpec:
+    """What a design file asks to optimise (checked and converted by wptskin.optimise).
+
+    Parameters
+    ----------
+    objective : str
+        The objective's name.
+    parameters : dict of str to (str, str)
+        Each parameter's bounds as written (quantities with units).
+    constraints : dict of str to value
+        Constraint names and their limits as written.
+    method : str
+        "differential_evolution" or "local".
+    seed : int
+        Random seed.
+    maxiter : int
+        Iterations (generations).
+    popsize : int
+        Population size multiplier of differential evolution.
+    pareto : tuple of str or None
+        Two objectives for a Pareto front.
+    samples : int
+        Designs sampled for the Pareto front.
+    """
+
+    objective: str
+    parameters: dict
+    constraints: dict = field(default_factory=dict)
+    method: str = "differential_evolution"
+    seed: int = 0
+    maxiter: int = 20
+    popsize: int = 8
+    pareto: tuple | None = None
+    samples: int = 32
+
+
 #: The parameter groups a calibration fit may free (:mod:`wptskin.calibrate`).
 FIT_PARAMETERS = ("extra_resistance", "coupling_scale", "distance_offset", "capacitance",
                   "inductance")
@@ -414,6 +451,8 @@ class Design:
     measurements : tuple of str, optional
         Touchstone files of this design's coils (paths resolved against the design file),
         compared with the model in its report.
+    optimise : OptimiseSpec or None, optional
+        An optimisation the design file asks for (:mod:`wptskin.optimise`).
     """
 
     name: str
@@ -434,6 +473,7 @@ class Design:
     fit: FitRequest | None = None
     power: PowerSpec | None = None
     measurements: tuple = ()
+    optimise: OptimiseSpec | None = None
 
     def __post_init__(self) -> None:
         _validate.positive(self.frequency, "frequency", "frequency")

@@ -15,7 +15,8 @@ from wptskin.errors import InputError, UnitError
 from wptskin.units import SI_UNITS, to_si
 
 __all__ = ["Quantity", "Number", "Integer", "Boolean", "Text", "Choice", "Table",
-           "ArrayOfTables", "TableMap", "List", "Pair", "SchemaError", "dotted"]
+           "ArrayOfTables", "TableMap", "List", "Pair", "Mapping", "Raw", "SchemaError",
+           "dotted"]
 
 
 class SchemaError(InputError):
@@ -229,3 +230,37 @@ class Pair:
             raise SchemaError(f"`{dotted(path)}` must be a pair [a, b]; got {value!r}.", path)
         return (self.first.convert(value[0], (*path, 0)),
                 self.second.convert(value[1], (*path, 1)))
+
+
+@dataclass(frozen=True)
+class Mapping:
+    """A table of user-chosen keys, each value checked against ``item``."""
+
+    item: object
+    required: bool = False
+    default: dict | None = None
+
+    def convert(self, value, path):
+        if not isinstance(value, dict) or not value:
+            raise SchemaError(f"`{dotted(path)}` must be a table of one or more keys; got "
+                              f"{value!r}.", path)
+        return {k: self.item.convert(v, (*path, k)) for k, v in value.items()}
+
+
+@dataclass(frozen=True)
+class Raw:
+    """Any TOML value of the given Python types, kept as it is (checked later)."""
+
+    types: tuple = (str, int, float, bool)
+    required: bool = True
+    default: object = None
+
+    def convert(self, value, path):
+        if isinstance(value, bool) and bool not in self.types:
+            raise SchemaError(f"`{dotted(path)}` must not be true or false; got {value!r}.",
+                              path)
+        if not isinstance(value, self.types):
+            names = ", ".join(t.__name__ for t in self.types)
+            raise SchemaError(f"`{dotted(path)}` must be one of the types {names}; got "
+                              f"{value!r}.", path)
+        return value

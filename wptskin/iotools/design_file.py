@@ -50,7 +50,9 @@ terminals, the ``band`` and whether the design's ``metal`` was present; see
 :mod:`wptskin.calibrate`); ``[[metal]]`` (boxes under the units, plates and pipes; see
 ``coil_designs/kanada2025_metal.toml``); ``[measurements]`` (``files``: Touchstone
 files of these coils, relative to the design file, that its report compares with the
-model). Later versions add tables for studies;
+model); ``[optimise]`` (an objective, ``[optimise.parameters]`` bounds, optional
+``[optimise.constraints]``, method, seed, iterations and a ``pareto`` pair; see
+:mod:`wptskin.optimise`). Later versions add tables for studies;
 ``schema_version`` says which version a file was written for.
 
 Every fault raises :class:`~wptskin.errors.InputError` (or its subclass
@@ -74,6 +76,7 @@ from wptskin.design import (
     FitRequest,
     JointUnit,
     Metal,
+    OptimiseSpec,
     Tuning,
     Winding,
 )
@@ -144,6 +147,17 @@ DESIGN_SCHEMA = s.Table({
     "load": s.Table({"resistance": s.Quantity("resistance")}, required=False),
     "power": POWER_SCHEMA,
     "measurements": s.Table({"files": s.List(s.Text())}, required=False),
+    "optimise": s.Table({
+        "objective": s.Text(),
+        "method": s.Choice(("differential_evolution", "local"),
+                           default="differential_evolution"),
+        "seed": s.Integer(default=0),
+        "maxiter": s.Integer(default=20),
+        "popsize": s.Integer(default=8),
+        "parameters": s.Mapping(s.List(s.Raw((str, int, float)), length=2), required=True),
+        "constraints": s.Mapping(s.Raw((str, int, float, bool)), required=False),
+        "pareto": s.List(s.Text(), length=2, required=False),
+        "samples": s.Integer(default=32)}, required=False),
     "parts": PARTS_SCHEMA,
     "calibration": s.Table({**{side: s.Table({
         "inductance": s.Quantity("inductance", required=False),
@@ -281,8 +295,24 @@ def _build(v: dict, lines: KeyLines, path: str, sha256: str) -> Design:
                                    units, distance, d["description"], tuning, load,
                                    calibration, drive, metal, path, sha256, fit,
                                    build_power(v["power"], v["parts"], len(units)),
-                                   measured),
+                                   measured, _optimise(v["optimise"])),
                     ("units",), keys)
+
+
+def _optimise(table: dict | None) -> OptimiseSpec | None:
+    """The ``[optimise]`` table as written (wptskin.optimise checks names and units)."""
+    if table is None:
+        return None
+    for key in ("seed", "maxiter", "popsize", "samples"):
+        if table[key] < (0 if key == "seed" else 1):
+            raise s.SchemaError(f"`optimise.{key}` must be a positive whole number; got "
+                                f"{table[key]}.", ("optimise", key))
+    return OptimiseSpec(table["objective"], {k: tuple(v) for k, v in
+                                             table["parameters"].items()},
+                        dict(table["constraints"] or {}), table["method"], table["seed"],
+                        table["maxiter"], table["popsize"],
+                        None if table["pareto"] is None else tuple(table["pareto"]),
+                        table["samples"])
 
 
 def _relative(name: str, path: str) -> str:
