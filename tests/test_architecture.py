@@ -31,13 +31,16 @@ ALLOWED = {
     "ingest": {"leaves", "extract", "iotools"},
     "report": {"leaves", "geometry", "em", "circuit", "design", "link", "posture",
                "bending", "extract", "studies", "ingest", "iotools", "ports", "synthetic",
-               "power"},
+               "power", "optimise", "units"},
+    "optimise": {"leaves", "bending", "design", "environment", "iotools", "link", "power",
+                 "sweep"},
     "sweep": {"leaves", "design", "link", "iotools", "circuit", "geometry"},
     "studies": {"leaves", "bending", "design", "environment", "extract", "ports",
                 "synthetic", "power", "posture"},
     "cli": {"leaves", "iotools", "report", "design", "link", "circuit", "posture",
             "bending", "environment", "calibrate", "extract", "ingest", "ports",
-            "synthetic", "power", "power_gait", "power_spice", "sweep", "studies"},
+            "synthetic", "power", "power_gait", "power_spice", "sweep", "studies",
+            "optimise"},
 }
 LEAVES = {"units", "errors", "_validate", "constants", "_display", "__init__"}
 

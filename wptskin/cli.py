@@ -486,6 +486,37 @@ def _sweep(args) -> dict:
                      "variables": sorted(ds.data_vars)}}
 
 
+def _optimise(args) -> dict:
+    from wptskin.optimise.spec import design_study
+    from wptskin.report.geometry_figure import save_figure
+    from wptskin.report.optimise_figures import (
+        optimisation_figure,
+        optimisation_text,
+        pareto_figure,
+    )
+
+    design = _read(args)
+    study = design_study(design, workers=args.workers, scheduler=args.scheduler,
+                         cache=args.cache, progress=not args.json)
+    lines = [optimisation_text(study)]
+    if args.output:
+        from pathlib import Path
+
+        out = Path(args.output)
+        lines.append(f"wrote {save_figure(optimisation_figure(study), out)}")
+        if study.pareto is not None:
+            second = out.with_name(f"{out.stem}_pareto{out.suffix}")
+            lines.append(f"wrote {save_figure(pareto_figure(study.pareto), second)}")
+    r = study.result
+    return {"text": "\n".join(lines), "json": {
+        "design": design.name, "objective": study.problem.objective, "x": r.x,
+        "best": r.objective, "feasible": r.feasible, "margins": r.margins,
+        "evaluations": r.n_evaluations, "computed": r.n_computed, "seed": r.seed,
+        "at_design": study.at_design, "design_values": study.design_values,
+        "gain": study.gain, "sensitivity": study.sensitivity,
+        "pareto": None if study.pareto is None else study.pareto.table}}
+
+
 def _quantity(dimension: str, option: str):
     """An argparse type: a number with a unit (or plain SI), converted to SI."""
     from wptskin.units import to_si
@@ -591,13 +622,27 @@ def _parser() -> argparse.ArgumentParser:
                      "plane.", figure=True)
     field.add_argument("--current", type=_quantity("current", "--current"), default=1.0,
                        help="TX current amplitude, e.g. '1 A' (default 1 A)")
+    optimise = _command(commands, "optimise", _optimise, "find the best design",
+                        "Run the design file's [optimise] table: the objective over the "
+                        "parameters' bounds with its constraints (differential evolution "
+                        "or a local method, seeded), the design's own point against the "
+                        "optimum, the sensitivity around it, and a Pareto front if asked.")
+    optimise.add_argument("--cache", metavar="DIR",
+                          help="evaluation cache: an interrupted run resumes from it")
+    optimise.add_argument("--workers", type=int,
+                          help="local processes for the evaluations (default: one)")
+    optimise.add_argument("--scheduler", metavar="ADDRESS",
+                          help="a dask.distributed scheduler, e.g. tcp://10.0.0.5:8786")
+    optimise.add_argument("-o", "--output",
+                          help="draw the search (and FILE_pareto for the front)")
     study = _command(commands, "study", _study, "run one of the report's studies",
                      "Run one named study of the design and print its table(s): summary, "
                      "geometry, coils, width, distance, bending, objects, fitting, gait, "
-                     "measurements, power.")
+                     "measurements, power, optimisation.")
     study.add_argument("study", choices=("summary", "geometry", "coils", "width",
                                          "distance", "bending", "objects", "fitting", "gait",
-                                         "measurements", "power"), help="the study")
+                                         "measurements", "power", "optimisation"),
+                       help="the study")
     study.add_argument("-o", "--output", help="write its figure (several: NAME_1, NAME_2)")
     report = _command(commands, "report", _report, "write the design report (HTML, PDF)",
                       "Run every study of the design (geometry, field, coils against the "

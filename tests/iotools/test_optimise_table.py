@@ -21,7 +21,8 @@ ism_band = true
 
 
 def parse(text):
-    return parse_design(KANADA.read_text() + text, path="d.toml")
+    base = KANADA.read_text().split("\n# ---- optimisation")[0]
+    return parse_design(base + text, path="d.toml")
 
 
 def test_table_is_kept_as_written():

@@ -20,7 +20,7 @@ _spec.loader.exec_module(_document_tests)
 SECTIONS = ["Summary", "Geometry and field", "Coils against the paper", "Coil width",
             "Distance", "Bending", "Nearby objects", "Serpentine fitting",
             "Coupling over a gait", "Measurements against the model", "Power budget",
-            "Assumptions and calibration"]
+            "Optimisation", "Assumptions and calibration"]
 
 
 @pytest.fixture(scope="module")
@@ -40,8 +40,8 @@ def test_files_and_sections(report):
     headings = re.findall(r"<h2[^>]*>(.*?)</h2>", html)
     assert [h for h in headings if h in SECTIONS] == SECTIONS
     # figures: geometry, field, width, distance, bending, objects, fitting, gait, two
-    # measurement overlays, the power waterfall
-    assert html.count('<img src="data:image/png;base64,') == 11
+    # measurement overlays, the power waterfall, the optimiser's search and its front
+    assert html.count('<img src="data:image/png;base64,') == 13
 
 
 def test_user_strings_are_escaped_in_the_real_report(report):

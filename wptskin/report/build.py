@@ -307,6 +307,27 @@ def _assumptions(memo: _Memo, calibration=()) -> Section:
         PreItem("\n".join(notes) if notes else "No calibration.")])
 
 
+def _optimisation(memo: _Memo) -> Section:
+    from wptskin.optimise.spec import design_study
+    from wptskin.report.optimise_figures import (
+        optimisation_figure,
+        optimisation_text,
+        pareto_figure,
+    )
+
+    design = memo.design
+    if design.optimise is None:
+        return Section("Optimisation", [TextItem("The design file has no [optimise] "
+                                                 "table.")])
+    study = design_study(design, workers=os.cpu_count(), progress=False)
+    items = [FigureItem("The search", optimisation_figure(study),
+                        "Every evaluation, the optimum and the design's own point."),
+             PreItem(optimisation_text(study))]
+    if study.pareto is not None:
+        items.insert(1, FigureItem("Pareto front", pareto_figure(study.pareto)))
+    return Section("Optimisation", items)
+
+
 #: The report's sections in order, by name; ``wptskin study NAME`` runs one.
 SECTIONS = {
     "summary": lambda m: _summary(m.design, m.summary),
@@ -322,6 +343,7 @@ SECTIONS = {
     "gait": _gait,
     "measurements": lambda m: _measurements(m.design),
     "power": lambda m: _power(m.design),
+    "optimisation": _optimisation,
 }
 
 

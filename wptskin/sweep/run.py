@@ -65,7 +65,7 @@ from wptskin.sweep.parameters import (
     parameters_for,
 )
 
-__all__ = ["run_sweep", "save_sweep", "load_sweep", "design_digest"]
+__all__ = ["run_sweep", "save_sweep", "load_sweep", "design_digest", "pool_context", "ProgressBar"]
 
 #: The name of the per-case error variable.
 ERROR = "error"
@@ -257,7 +257,7 @@ def _read_case(path: Path) -> dict:
 # execution
 
 
-def _context():
+def pool_context():
     """The start method of the pool's processes.
 
     ``fork`` where it is safe and available (Linux, this process running one thread):
@@ -276,7 +276,7 @@ def _context():
     return multiprocessing.get_context("spawn")
 
 
-class _Bar(tqdm):
+class ProgressBar(tqdm):
     """tqdm without its monitor thread, so that later pools may still fork."""
 
     monitor_interval = 0
@@ -289,7 +289,7 @@ def _serial(design, cases, indices, evaluate, outputs) -> Iterator[tuple[int, di
 
 def _pool(design, cases, indices, evaluate, outputs, workers) -> Iterator[tuple[int, dict]]:
     """Run the cases in a process pool; started at once, before any thread of ours."""
-    context = _context()
+    context = pool_context()
     first = []
     if context.get_start_method() == "fork":
         # the first case in this process loads the kernels that the workers then inherit
@@ -474,7 +474,7 @@ def run_sweep(design, grid: Grid, outputs=None, checkpoint=None, scheduler=None,
                              f"run in worker processes; got {evaluate!r} ({err}). Use "
                              f"workers=1 to run it in this process.") from err
         stream = _pool(design, cases, todo, evaluate, outputs, min(workers, len(todo)))
-    bar = _Bar(total=len(cases), initial=len(records), unit="case",
+    bar = ProgressBar(total=len(cases), initial=len(records), unit="case",
                desc=f"sweep {design.name}") if progress else None
     try:
         for index, record in stream:

@@ -1,0 +1,50 @@
+"""Design optimisation: the best skin for an objective, under constraints.
+
+- :mod:`~wptskin.optimise.objectives`: what to maximise (:data:`OBJECTIVES`: gait, link,
+  power chain and metal efficiencies, the weakest unit's power) and the conductor's
+  length and mass (:data:`MEASURES`);
+- :mod:`~wptskin.optimise.constraints`: margins >= 0 where a constraint holds
+  (:data:`CONSTRAINTS`: mass, unit power, ISM band, metal clearance);
+- :mod:`~wptskin.optimise.run`: :class:`Problem`, :func:`evaluate`, :func:`optimise`
+  (differential evolution or a bounded local method, parallel, seeded, resumable from
+  a cache of evaluations) and :func:`sensitivity`;
+- :mod:`~wptskin.optimise.pareto`: :func:`pareto_front` over a Sobol sample and
+  :func:`is_dominated`.
+"""
+
+from wptskin.optimise.constraints import (
+    CONSTRAINTS,
+    ism_band,
+    max_mass,
+    metal_clearance,
+    min_unit_power,
+)
+from wptskin.optimise.objectives import (
+    DENSITY,
+    MEASURES,
+    OBJECTIVES,
+    conductor_length,
+    conductor_mass,
+    dc_efficiency,
+    link_efficiency,
+    link_efficiency_with_motors,
+    mean_gait_efficiency,
+    weakest_unit_power,
+    worst_gait_efficiency,
+)
+from wptskin.optimise.pareto import ParetoFront, is_dominated, pareto_front
+from wptskin.optimise.run import (
+    Evaluation,
+    OptimisationResult,
+    Problem,
+    evaluate,
+    optimise,
+    sensitivity,
+)
+
+__all__ = ["CONSTRAINTS", "ism_band", "max_mass", "metal_clearance", "min_unit_power",
+           "DENSITY", "MEASURES", "OBJECTIVES", "conductor_length", "conductor_mass",
+           "dc_efficiency", "link_efficiency", "link_efficiency_with_motors",
+           "mean_gait_efficiency", "weakest_unit_power", "worst_gait_efficiency",
+           "ParetoFront", "is_dominated", "pareto_front", "Evaluation",
+           "OptimisationResult", "Problem", "evaluate", "optimise", "sensitivity"]
