@@ -18,7 +18,16 @@ from wptskin.sweep.parameters import apply_parameters
 
 
 def test_registry():
-    assert set(CONSTRAINTS) == {"max_mass", "min_unit_power", "ism_band", "metal_clearance"}
+    assert set(CONSTRAINTS) == {"max_mass", "max_length", "min_unit_power", "ism_band",
+                                "metal_clearance"}
+
+
+def test_max_length_margin(design):
+    from wptskin.optimise import conductor_length, max_length
+
+    assert max_length(design, 5.0) == pytest.approx(5.0 - conductor_length(design),
+                                                    rel=1e-12, abs=0)
+    assert max_length(design, 0.1) < 0
 
 
 def test_max_mass_margin(design):

@@ -21,7 +21,13 @@ EXPECTED = {
     "distance": (0.015, lambda d: d.tx_rx_distance),
     "frequency": (6.0e6, lambda d: d.frequency),
     "power.supply_voltage": (12.0, lambda d: d.power.supply_voltage),
+    "tuning.tx_capacitance": (2e-10, lambda d: d.tuning.tx_capacitance),
+    "tuning.rx_capacitance": (3e-10, lambda d: d.tuning.rx_capacitance),
+    "units.count": (4.0, lambda d: float(len(d.units))),
 }
+# these have no value to undo to (capacitors computed, not set; units placed anew):
+# test_tuning_capacitances_and_the_number_of_units checks them
+NO_UNDO = {"tuning.tx_capacitance", "tuning.rx_capacitance", "units.count"}
 
 
 def test_every_registry_entry_is_tested_and_has_a_known_dimension():
@@ -30,7 +36,7 @@ def test_every_registry_entry_is_tested_and_has_a_known_dimension():
         assert p.dimension in SI_UNITS and f"[{p.unit}]" in p.description
 
 
-@pytest.mark.parametrize("name", sorted(EXPECTED))
+@pytest.mark.parametrize("name", sorted(set(EXPECTED) - NO_UNDO))
 def test_each_parameter_changes_only_its_fields(design, name):
     value, read = EXPECTED[name]
     changed = apply_parameters(design, {name: value})

@@ -15,6 +15,7 @@
 from wptskin.optimise.constraints import (
     CONSTRAINTS,
     ism_band,
+    max_length,
     max_mass,
     metal_clearance,
     min_unit_power,
@@ -42,7 +43,8 @@ from wptskin.optimise.run import (
     sensitivity,
 )
 
-__all__ = ["CONSTRAINTS", "ism_band", "max_mass", "metal_clearance", "min_unit_power",
+__all__ = ["CONSTRAINTS", "ism_band", "max_length", "max_mass", "metal_clearance",
+           "min_unit_power",
            "DENSITY", "MEASURES", "OBJECTIVES", "conductor_length", "conductor_mass",
            "dc_efficiency", "link_efficiency", "link_efficiency_with_motors",
            "mean_gait_efficiency", "weakest_unit_power", "worst_gait_efficiency",

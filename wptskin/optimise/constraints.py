@@ -23,9 +23,10 @@ from scipy.spatial import cKDTree
 from wptskin.design import Design
 from wptskin.errors import InputError
 from wptskin.link import BAND_TOLERANCE, link_summary
-from wptskin.optimise.objectives import conductor_mass, weakest_unit_power
+from wptskin.optimise.objectives import conductor_length, conductor_mass, weakest_unit_power
 
-__all__ = ["max_mass", "min_unit_power", "ism_band", "metal_clearance", "CONSTRAINTS"]
+__all__ = ["max_mass", "max_length", "min_unit_power", "ism_band", "metal_clearance",
+           "CONSTRAINTS"]
 
 
 def _limit(value, name: str) -> float:
@@ -51,6 +52,25 @@ def max_mass(design: Design, limit: float) -> float:
         ``limit - mass`` [kg].
     """
     return _limit(limit, "max_mass") - conductor_mass(design)
+
+
+def max_length(design: Design, limit: float) -> float:
+    """The conductor length of the TX and all RX at most ``limit`` [m].
+
+    Parameters
+    ----------
+    design : Design
+        The design.
+    limit : float
+        The longest allowed total length [m]
+        (:func:`~wptskin.optimise.objectives.conductor_length`).
+
+    Returns
+    -------
+    float
+        ``limit - length`` [m].
+    """
+    return _limit(limit, "max_length") - conductor_length(design)
 
 
 def min_unit_power(design: Design, limit: float) -> float:
@@ -126,5 +146,6 @@ def metal_clearance(design: Design, limit: float) -> float:
 
 
 #: The constraints by name: ``name -> function(design, limit) -> margin``.
-CONSTRAINTS = {f.__name__: f for f in (max_mass, min_unit_power, ism_band, metal_clearance)}
+CONSTRAINTS = {f.__name__: f for f in (max_mass, max_length, min_unit_power, ism_band,
+                                        metal_clearance)}
 

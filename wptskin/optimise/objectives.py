@@ -29,7 +29,7 @@ from wptskin.power import operating_point
 
 __all__ = ["DENSITY", "conductor_length", "conductor_mass", "worst_gait_efficiency",
            "mean_gait_efficiency", "weakest_unit_power", "dc_efficiency", "link_efficiency",
-           "link_efficiency_with_motors", "OBJECTIVES", "MEASURES"]
+           "link_efficiency_with_motors", "unit_count", "OBJECTIVES", "MEASURES"]
 
 #: Mass density of the conductors [kg/m^3], by conductor name. Copper 8960 and
 #: aluminium 2700: CRC Handbook of Chemistry and Physics, 97th ed. (2016), "Density of
@@ -218,4 +218,10 @@ OBJECTIVES = {f.__name__: f for f in (worst_gait_efficiency, mean_gait_efficienc
 
 #: Quantities to *minimise* in a Pareto front (:func:`wptskin.optimise.pareto_front`):
 #: ``name -> function(design) -> float`` [kg, m].
-MEASURES = {"conductor_mass": conductor_mass, "conductor_length": conductor_length}
+def unit_count(design: Design) -> float:
+    """The number of joint units N [1] (motors, mass and cost grow with it)."""
+    return float(len(design.units))
+
+
+MEASURES = {"conductor_mass": conductor_mass, "conductor_length": conductor_length,
+            "unit_count": unit_count}

@@ -24,11 +24,12 @@ __all__ = ["problem_from_design", "DesignStudy", "design_study", "CONSTRAINT_DIM
            "INTEGER_PARAMETERS"]
 
 #: The unit dimension of each constraint's limit in a design file.
-CONSTRAINT_DIMENSIONS = {"max_mass": "mass", "min_unit_power": "power",
+CONSTRAINT_DIMENSIONS = {"max_mass": "mass", "max_length": "length",
+                         "min_unit_power": "power",
                          "metal_clearance": "length", "ism_band": None}
 
 #: Parameters that take whole numbers.
-INTEGER_PARAMETERS = ("tx.turns", "rx.turns")
+INTEGER_PARAMETERS = ("tx.turns", "rx.turns", "units.count")
 
 
 def _where(design: Design, key: str) -> str:

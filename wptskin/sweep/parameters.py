@@ -110,6 +110,13 @@ PARAMETERS: dict[str, Parameter] = {p.name: p for p in (
     Parameter("frequency", "frequency", "frequency", (), "operating frequency [Hz]"),
     Parameter("power.supply_voltage", "voltage", "power", ("supply_voltage",),
               "DC supply voltage of the amplifier [V] (designs with a power chain)"),
+    Parameter("tuning.tx_capacitance", "capacitance", "tuning", ("tx_capacitance",),
+              "TX tuning capacitance [F] (fixed instead of resonant)"),
+    Parameter("tuning.rx_capacitance", "capacitance", "tuning", ("rx_capacitance",),
+              "RX tuning capacitance of every unit [F] (fixed instead of resonant)"),
+    Parameter("units.count", "dimensionless", "count", (),
+              "number of joint units N [1]: the last (fixed) unit kept, the N - 1 others "
+              "evenly placed at k L / N as the paper starts them"),
 )}
 
 
@@ -197,6 +204,12 @@ def check_parameters(design: Design, names) -> None:
         if allowed[name].part == "power" and design.power is None:
             raise InputError(f"`{name}` must be swept on a design with a power chain "
                              f"([power] table); design {design.name!r} has none.")
+        if allowed[name].part == "tuning" and design.tuning is None:
+            raise InputError(f"`{name}` must be swept on a design with tuning capacitors "
+                             f"([tuning] table); design {design.name!r} has none.")
+    if "units.count" in names and any(allowed[n].part == "units" for n in names):
+        raise InputError("`units.count` must not be swept with unit positions: it places "
+                         "the units itself.")
 
 
 def _value(parameter: Parameter, value) -> float:
@@ -207,6 +220,23 @@ def _value(parameter: Parameter, value) -> float:
         raise InputError(f"`{parameter.name}` must be a finite number in {parameter.unit}; "
                          f"got {value!r}.")
     return float(x)
+
+
+def _units_count(design: Design, count: float) -> dict:
+    """Changes for N joint units: the last kept, N - 1 at k L / N (the paper's start)."""
+    n = int(round(count))
+    if n < 1 or abs(count - n) > 1e-9:
+        raise InputError(f"`units.count` must be a whole number >= 1; got {count:g}.")
+    fixed = design.units[-1]
+    units = tuple(dataclasses.replace(fixed, name=f"unit {k}",
+                                      position=design.body_length * k / n)
+                  for k in range(1, n)) + (fixed,)
+    changes = {"units": units}
+    if design.power is not None:
+        loads = design.power.loads
+        changes["power"] = dataclasses.replace(design.power,
+                                               loads=(loads[0],) * (n - 1) + (loads[-1],))
+    return changes
 
 
 def _show(values: dict, params: dict) -> str:
@@ -261,7 +291,9 @@ def apply_parameters(design: Design, values: dict) -> Design:
     try:
         changes = {}
         for part, change in parts.items():
-            if part in ("tx_rx_distance", "frequency"):
+            if part == "count":
+                changes.update(_units_count(design, change))
+            elif part in ("tx_rx_distance", "frequency"):
                 changes[part] = change
             elif part == "units":
                 changes[part] = tuple(
