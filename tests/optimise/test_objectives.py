@@ -27,7 +27,25 @@ def test_registry_names_every_objective():
     assert set(OBJECTIVES) == {"worst_gait_efficiency", "mean_gait_efficiency",
                                "weakest_unit_power", "dc_efficiency", "link_efficiency",
                                "link_efficiency_with_motors"}
-    assert set(MEASURES) == {"conductor_mass", "conductor_length"}
+    assert set(MEASURES) == {"conductor_mass", "conductor_length", "unit_count"}
+
+
+def test_unit_count_and_a_front_against_it():
+    from pathlib import Path
+
+    from wptskin.iotools import read_design
+    from wptskin.optimise import Problem, pareto_front
+
+    design = read_design(Path(__file__).parents[2] / "coil_designs" / "kanada2025.toml")
+    assert MEASURES["unit_count"](design) == 3.0
+    problem = Problem(design, ("units.count",), ((1, 4),), "dc_efficiency", (),
+                      ("units.count",))
+    front = pareto_front(problem, "unit_count", n=4, seed=0)
+    counts = [row["unit_count"] for row in front.table]
+    eff = [row["dc_efficiency"] for row in front.table]
+    # at 9 V the surplus goes into the regulators: more units take more of it, so each
+    # extra unit raises the DC-to-DC efficiency and every count is on the front
+    assert counts == sorted(counts) and np.all(np.diff(eff) > 0)
 
 
 def test_conductor_mass_is_length_times_area_times_density(design):

@@ -91,7 +91,8 @@ class ParetoFront:
     feasible : ndarray of bool, shape (n,)
         The point meets the problem's constraints.
     front : ndarray of int
-        Indices of the non-dominated feasible points, sorted by ``b`` then ``a``.
+        Indices of the non-dominated feasible points, sorted by ``b`` then ``a``; a
+        design that several samples round to (integer parameters) is listed once.
     table : list of dict
         Those points: parameter values [SI] and both objectives, in the same order.
     errors : tuple of str
@@ -173,6 +174,14 @@ def pareto_front(problem: Problem, objective_b: str | Callable, n: int = 64, see
     front = candidates[~dominated]
     sign_b = 1.0 if sense_b == "min" else -1.0
     front = front[np.lexsort((-values[front, 0], sign_b * values[front, 1]))]
+    # integer parameters round several samples to one design: list each design once
+    seen, unique = set(), []
+    for i in front:
+        key = tuple(sorted(ea[i].x.items()))
+        if key not in seen:
+            seen.add(key)
+            unique.append(i)
+    front = np.array(unique, dtype=int)
     names_ab = (problem.objective_name, _name(objective_b))
     table = [{**ea[i].x, names_ab[0]: float(values[i, 0]), names_ab[1]: float(values[i, 1])}
              for i in front]
