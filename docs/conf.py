@@ -41,6 +41,7 @@ sphinx_gallery_conf = {
     "examples_dirs": "examples",
     "gallery_dirs": "auto_examples",
     "filename_pattern": r"/plot_",
+    "ignore_pattern": r"_gallery\.py",  # shared set-up, not an example
     "download_all_examples": False,
     "remove_config_comments": True,
     "matplotlib_animations": False,

@@ -10,52 +10,16 @@ draws both from the Biot-Savart field of the coil's filaments
 """
 
 # %%
-# Finding the design file
-# -----------------------
-# sphinx-gallery runs the script with the working directory set to ``docs/examples``
-# and without ``__file__``; run by hand it is usually started from the repository root.
-# So the repository is found by looking upward for ``coil_designs/`` from the script (if
-# ``__file__`` is known), then from the working directory, then from the installed
-# ``wptskin`` package.
+# Setting up
+# ----------
+# ``_gallery.py`` beside these scripts finds the repository (for the design files)
+# and ``show`` hands wptskin's figures to pyplot, where sphinx-gallery collects them.
 
-from pathlib import Path
+from _gallery import ROOT, show
 
-import matplotlib.pyplot as plt
-
-import wptskin
 from wptskin.iotools import read_design
 from wptskin.report.field_figure import field_figure, field_maps
 
-
-def repository_root() -> Path:
-    """The folder that holds ``coil_designs/``."""
-    starts = [Path(__file__).parent] if "__file__" in globals() else []
-    starts += [Path.cwd(), Path(wptskin.__file__).parent]
-    for start in starts:
-        for folder in (start.resolve(), *start.resolve().parents):
-            if (folder / "coil_designs").is_dir():
-                return folder
-    raise FileNotFoundError("no coil_designs/ folder above the script, the working "
-                            "directory or the wptskin package")
-
-
-def show(fig):
-    """Hand a Figure built by wptskin (no pyplot inside) to pyplot.
-
-    sphinx-gallery collects the figures pyplot knows about; matplotlib >= 3.11 adopts a
-    standalone Figure with ``plt.figure(fig)``, older versions get the Figure put on a
-    new pyplot canvas.
-    """
-    try:
-        return plt.figure(fig)
-    except (TypeError, ValueError):
-        canvas = plt.figure(figsize=fig.get_size_inches(), dpi=fig.dpi).canvas
-        canvas.figure = fig
-        fig.set_canvas(canvas)
-        return fig
-
-
-ROOT = repository_root()
 design = read_design(ROOT / "coil_designs" / "kanada2025.toml")
 
 # %%
