@@ -31,7 +31,7 @@ ALLOWED = {
     "ingest": {"leaves", "extract", "iotools"},
     "report": {"leaves", "geometry", "em", "circuit", "design", "link", "posture",
                "bending", "extract", "studies", "ingest", "iotools", "ports", "synthetic",
-               "power", "optimise", "units"},
+               "power", "optimise", "units", "calibrate"},
     "optimise": {"leaves", "bending", "design", "environment", "iotools", "link", "power",
                  "sweep"},
     "sweep": {"leaves", "design", "link", "iotools", "circuit", "geometry"},

@@ -45,7 +45,8 @@ from wptskin.ports import port_impedance, port_indices
 from wptskin.units import format_quantity
 
 __all__ = ["FIT_PARAMETERS", "CalibrationFit", "fit_calibration", "calibrated_design",
-           "distance_shifted"]
+           "distance_shifted", "MeasurementSetup", "measurement_setup",
+           "efficiency_at_design"]
 
 
 @dataclass(frozen=True, repr=False)
@@ -376,3 +377,82 @@ def calibrated_design(design: Design) -> tuple[Design, CalibrationFit | None]:
                           source=os.path.basename(request.measurement))
     name = f"{design.name} [fitted to {fit.source}]"  # in every table and figure title
     return dataclasses.replace(fit.design, fit=None, name=name), fit
+
+
+@dataclass(frozen=True)
+class MeasurementSetup:
+    """A measurement file of a design with what it was measured on.
+
+    Attributes
+    ----------
+    measurement : Measurement
+        The file read (:func:`wptskin.iotools.read_touchstone`).
+    sidecar : Sidecar or None
+        Its sidecar, if it has one.
+    ports : tuple of str
+        The coils on its ports.
+    capacitors : bool
+        Whether the terminals include the tuning capacitors.
+    """
+
+    measurement: object
+    sidecar: object
+    ports: tuple
+    capacitors: bool
+
+    @property
+    def synthetic(self) -> bool:
+        """Whether the sidecar says the file was generated from a model."""
+        return bool(self.sidecar is not None and self.sidecar.synthetic)
+
+
+def measurement_setup(design: Design, path, ports=None, bare: bool = False
+                      ) -> MeasurementSetup:
+    """Read a measurement of ``design`` and settle its ports and capacitors.
+
+    The ports are ``ports`` if given, else the sidecar's, else the drive loop (or the TX)
+    and the first unit (:func:`wptskin.ports.default_ports`), as many as the file has;
+    the terminals include the tuning capacitors unless ``bare`` or the sidecar says not.
+    """
+    from wptskin.iotools import read_touchstone
+    from wptskin.iotools.sidecar import read_sidecar, sidecar_path
+    from wptskin.ports import default_ports
+
+    measurement = read_touchstone(path)
+    tags = sidecar_path(path)
+    sidecar = read_sidecar(tags) if tags.exists() else None
+    chosen = ports or (sidecar.ports if sidecar is not None and sidecar.ports else None)
+    if chosen is None:
+        chosen = default_ports(design)[: measurement.network.nports]
+    capacitors = False if bare else (sidecar.capacitors if sidecar is not None else True)
+    return MeasurementSetup(measurement, sidecar, tuple(chosen), capacitors)
+
+
+def efficiency_at_design(setup: MeasurementSetup, models: dict, frequency: float) -> dict:
+    """Maximum efficiency at ``frequency`` [Hz]: measured (with its error) and each model's.
+
+    Parameters
+    ----------
+    setup : MeasurementSetup
+        A two-port measurement.
+    models : dict of str to ndarray, shape (F, 2, 2)
+        Model port impedances at the measurement's frequencies [ohm].
+    frequency : float
+        The design frequency [Hz].
+
+    Returns
+    -------
+    dict
+        ``{"measured": (value, standard error), label: value, ...}`` [1].
+    """
+    from types import SimpleNamespace
+
+    from wptskin.extract import at_frequency, two_port
+
+    freq = setup.measurement.frequency
+    point = at_frequency(two_port(setup.measurement), frequency)
+    out = {"measured": (float(point["efficiency"]), float(point.errors["efficiency"]))}
+    for label, z in models.items():
+        eta = two_port(SimpleNamespace(f=freq, z=z)).efficiency
+        out[label] = float(np.interp(frequency, freq, eta))
+    return out

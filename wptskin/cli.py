@@ -11,7 +11,6 @@ import dataclasses
 import json
 import os
 import sys
-import types
 
 import wptskin
 from wptskin.errors import InputError, WptskinError
@@ -248,30 +247,20 @@ def _ingest(args) -> dict:
 
 
 def _calibrate(args) -> dict:
-    import numpy as np
-
-    from wptskin.calibrate import fit_calibration
-    from wptskin.extract import at_frequency, two_port
-    from wptskin.iotools import read_design, read_touchstone
-    from wptskin.iotools.sidecar import read_sidecar, sidecar_path
+    from wptskin.calibrate import efficiency_at_design, fit_calibration, measurement_setup
+    from wptskin.iotools import read_design
     from wptskin.link import Link
     from wptskin.ports import port_impedance
     from wptskin.report.geometry_figure import save_figure
     from wptskin.report.measurement_figures import overlay_figure
-    from wptskin.synthetic import experiment_ports
 
     design = read_design(args.design)
-    measurement = read_touchstone(args.measurement)
-    tags = sidecar_path(args.measurement)
-    sidecar = read_sidecar(tags) if tags.exists() else None
-    ports = args.ports or (sidecar.ports if sidecar and sidecar.ports else None)
-    if ports is None:
-        ports = experiment_ports(design)[: measurement.network.nports]
-    capacitors = False if args.bare else (sidecar.capacitors if sidecar else True)
+    setup = measurement_setup(design, args.measurement, args.ports, args.bare)
+    measurement, ports, capacitors = setup.measurement, setup.ports, setup.capacitors
     link = Link.from_design(design, bodies=design.bodies() if args.metal else ())
     name = os.path.basename(args.measurement)
     lines = [f"{design.name} against {name}, ports {', '.join(ports)}"
-             + (" (SYNTHETIC DATA)" if sidecar and sidecar.synthetic else "")]
+             + (" (SYNTHETIC DATA)" if setup.synthetic else "")]
     data = {"design": design.name, "measurement": name, "ports": list(ports)}
     band = None if args.band is None else tuple(args.band)
     freq = measurement.frequency
@@ -286,16 +275,12 @@ def _calibrate(args) -> dict:
                     at_bound=list(fit.at_bound))
     if measurement.network.nports == 2:
         f0 = design.frequency
-        measured = at_frequency(two_port(measurement), f0)
+        eta = efficiency_at_design(setup, models, f0)
+        value, error = eta.pop("measured")
         lines.append(f"maximum efficiency at {f0 / 1e6:g} MHz: measured "
-                     f"{100 * measured['efficiency']:.2f} +- "
-                     f"{100 * measured.errors['efficiency']:.2f} %")
-        data["efficiency"] = {"measured": measured["efficiency"]}
-        for label, z in models.items():
-            result = two_port(types.SimpleNamespace(f=freq, z=z))
-            eta = float(np.interp(f0, freq, result.efficiency))
-            lines[-1] += f", {label} {100 * eta:.2f} %"
-            data["efficiency"][label] = eta
+                     f"{100 * value:.2f} +- {100 * error:.2f} %"
+                     + "".join(f", {label} {100 * v:.2f} %" for label, v in eta.items()))
+        data["efficiency"] = {"measured": value, **eta}
     if args.output:
         path = save_figure(overlay_figure(freq, measurement.network.z, models,
                                           title=lines[0], design_frequency=design.frequency),

@@ -24,7 +24,13 @@ import numpy as np
 from wptskin.errors import InputError
 from wptskin.link import Link
 
-__all__ = ["port_indices", "port_impedance", "port_names"]
+__all__ = ["port_indices", "port_impedance", "port_names", "default_ports"]
+
+
+def default_ports(design) -> tuple[str, str]:
+    """The usual two ports of a measurement: the drive loop (or the TX) and the first RX."""
+    first = design.units[0].name
+    return ("drive", first) if design.drive_loop is not None else ("tx", first)
 
 
 def port_names(link: Link) -> tuple[str, ...]:

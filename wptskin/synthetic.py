@@ -39,7 +39,7 @@ from wptskin.errors import InputError
 from wptskin.iotools.export import with_vna_noise, write_touchstone
 from wptskin.iotools.sidecar import Conditions, Sidecar, write_sidecar
 from wptskin.link import Link
-from wptskin.ports import port_impedance
+from wptskin.ports import default_ports, port_impedance
 
 __all__ = ["Experiment", "paper_experiments", "experiment_link", "experiment_ports",
            "synthetic_impedance", "write_synthetic", "SYNTHETIC_FREQUENCIES", "SYNTHETIC_NOISE",
@@ -108,9 +108,8 @@ def paper_experiments(design: Design) -> list[Experiment]:
 
 
 def experiment_ports(design: Design) -> tuple[str, str]:
-    """The two ports of the synthetic files: the drive loop (or TX) and the first RX."""
-    first = design.units[0].name
-    return ("drive", first) if design.drive_loop is not None else ("tx", first)
+    """The two ports of the synthetic files (:func:`wptskin.ports.default_ports`)."""
+    return default_ports(design)
 
 
 def experiment_link(design: Design, experiment: Experiment) -> Link:

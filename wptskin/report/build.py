@@ -101,37 +101,25 @@ def _experiment_section(title: str, group: str, rows, caption: str) -> Section:
                            table_item(experiment_table(group, members))])
 
 
-def _measurements(design: Design) -> Section:
-    from types import SimpleNamespace
-
-    from wptskin.extract import at_frequency, two_port
-    from wptskin.iotools import read_touchstone
-    from wptskin.iotools.sidecar import read_sidecar, sidecar_path
-    from wptskin.link import Link
+def _measurements(design: Design, link) -> Section:
+    from wptskin.calibrate import efficiency_at_design, measurement_setup
     from wptskin.ports import port_impedance
     from wptskin.report.measurement_figures import overlay_figure
-    from wptskin.synthetic import experiment_ports
 
     items = []
-    link = Link.from_design(design)
     for path in design.measurements:
-        m = read_touchstone(path)
-        tags = sidecar_path(path)
-        car = read_sidecar(tags) if tags.exists() else None
-        ports = (car.ports if car and car.ports else
-                 experiment_ports(design)[: m.network.nports])
-        model = port_impedance(link, m.frequency, ports,
-                               car.capacitors if car else True)
+        setup = measurement_setup(design, path)
+        m = setup.measurement
+        model = port_impedance(link, m.frequency, setup.ports, setup.capacitors)
         name = os.path.basename(path)
-        label = " (SYNTHETIC DATA)" if car and car.synthetic else ""
-        text = f"{name}{label}: ports {', '.join(ports)}"
+        label = " (SYNTHETIC DATA)" if setup.synthetic else ""
+        text = f"{name}{label}: ports {', '.join(setup.ports)}"
         if m.network.nports == 2:
-            meas = at_frequency(two_port(m), design.frequency)
-            mod = two_port(SimpleNamespace(f=m.frequency, z=model))
-            eta = np.interp(design.frequency, m.frequency, mod.efficiency)
+            eta = efficiency_at_design(setup, {"model": model}, design.frequency)
+            value, error = eta["measured"]
             text += (f"; maximum efficiency at {design.frequency / 1e6:g} MHz: measured "
-                     f"{100 * meas['efficiency']:.2f} +- "
-                     f"{100 * meas.errors['efficiency']:.2f} %, model {100 * eta:.2f} %")
+                     f"{100 * value:.2f} +- {100 * error:.2f} %, model "
+                     f"{100 * eta['model']:.2f} %")
         items += [FigureItem(f"{name}{label}", overlay_figure(
             m.frequency, m.network.z, {"model": model}, f"{name}{label}",
             design.frequency), "Measurement as dots, the model as lines."), PreItem(text)]
@@ -209,11 +197,16 @@ class _Memo:
         return self._cache[name]
 
     @property
-    def summary(self):
-        from wptskin.link import Link, link_summary
+    def link(self):
+        from wptskin.link import Link
 
-        return self.get("summary", lambda: link_summary(self.design,
-                                                        Link.from_design(self.design)))
+        return self.get("link", lambda: Link.from_design(self.design))
+
+    @property
+    def summary(self):
+        from wptskin.link import link_summary
+
+        return self.get("summary", lambda: link_summary(self.design, self.link))
 
     @property
     def experiments(self):
@@ -294,14 +287,12 @@ def _gait(memo: _Memo) -> Section:
 
 
 def _assumptions(memo: _Memo, calibration=()) -> Section:
-    from wptskin.link import Link
-
     design = memo.design
     text = ""
     if design.source and os.path.exists(design.source):
         with open(design.source, encoding="utf-8") as handle:
             text = handle.read()
-    notes = list(calibration) + list(Link.from_design(design).calibration_notes)
+    notes = list(calibration) + list(memo.link.calibration_notes)
     return Section("Assumptions and calibration", [
         PreItem("\n\n".join(assumptions(text)) or "The design file marks no assumptions."),
         PreItem("\n".join(notes) if notes else "No calibration.")])
@@ -341,7 +332,7 @@ SECTIONS = {
                                              _CAPTION),
     "fitting": _fitting,
     "gait": _gait,
-    "measurements": lambda m: _measurements(m.design),
+    "measurements": lambda m: _measurements(m.design, m.link),
     "power": lambda m: _power(m.design),
     "optimisation": _optimisation,
 }
