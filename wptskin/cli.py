@@ -305,12 +305,8 @@ def _synthesize(args) -> dict:
                      "synthetic": True}}
 
 
-#: The paper's measured DC input [W] (Kanada et al. 2025).
-PAPER_INPUT_POWER = 7.6
-
-
 def _budget(args) -> dict:
-    from wptskin.power import operating_point, supply_for_power
+    from wptskin import studies
     from wptskin.report.geometry_figure import save_figure
     from wptskin.report.power_figures import budget_text, gait_power_figure, waterfall_figure
 
@@ -349,22 +345,26 @@ def _budget(args) -> dict:
             lines.append(f"wrote {path}")
             data["output"] = str(path)
         return {"text": "\n".join(lines), "json": data}
-    budget = operating_point(design)
+    result = studies.power(design)
+    if result is None:
+        raise InputError("the design must have a [power] table for the power budget; got "
+                         "none.", path=design.source)
+    budget, paper = result
     text = budget_text(budget, f"{design.name}: power budget at "
                                f"{budget.supply_voltage:g} V (straight body)")
     data = {"design": design.name, "stages": dict(budget.stages()),
             "efficiency": budget.efficiency,
             "units": {u.name: {"dc_voltage": u.rectifier.dc_voltage,
                                "browned_out": u.browned_out} for u in budget.units}}
-    try:
-        volts, paper = supply_for_power(design, PAPER_INPUT_POWER)
-        text += (f"\n\nthe paper's {PAPER_INPUT_POWER:g} W in: drawn at a {volts:.2f} V "
-                 f"supply, delivering {paper.delivered_power:.2f} W "
-                 f"({100 * paper.efficiency:.1f} %; the paper: 3.6 W)")
-        data["paper_input"] = {"supply_voltage": volts,
-                               "delivered": paper.delivered_power}
-    except WptskinError as err:
-        text += f"\n\nthe paper's {PAPER_INPUT_POWER:g} W in: {err}"
+    watts = studies.PAPER_INPUT_POWER
+    if paper is None:
+        text += f"\n\nthe paper's {watts:g} W in: no supply in range draws it"
+    else:
+        volts, at = paper
+        text += (f"\n\nthe paper's {watts:g} W in: drawn at a {volts:.2f} V supply, "
+                 f"delivering {at.delivered_power:.2f} W ({100 * at.efficiency:.1f} %; "
+                 "the paper: 3.6 W)")
+        data["paper_input"] = {"supply_voltage": volts, "delivered": at.delivered_power}
     if args.spice:
         from wptskin.power_spice import compare_with_spice
 

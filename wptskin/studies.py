@@ -32,8 +32,11 @@ from wptskin.extract import two_port
 from wptskin.ports import port_impedance
 from wptskin.synthetic import experiment_link, experiment_ports, paper_experiments
 
-__all__ = ["STUDIES", "PAPER_MEASURED", "PAPER_WIDTHS", "width", "paper_experiment_rows",
-           "bending_rows", "fitting", "gait", "power"]
+__all__ = ["STUDIES", "PAPER_MEASURED", "PAPER_WIDTHS", "PAPER_INPUT_POWER", "width",
+           "paper_experiment_rows", "bending_rows", "fitting", "gait", "power"]
+
+#: The paper's measured DC input power [W] (Kanada et al. 2025: 7.6 W in, 3.6 W out).
+PAPER_INPUT_POWER = 7.6
 
 #: The paper's TX widths [m] (2-8 cm in 1 cm steps).
 PAPER_WIDTHS = (0.02, 0.03, 0.04, 0.05, 0.06, 0.07, 0.08)
@@ -105,7 +108,7 @@ def gait(design: Design, steps: int = 16):
 
 
 def power(design: Design):
-    """The power budget and the supply that draws the paper's 7.6 W, or None.
+    """The power budget and the supply that draws the paper's input power, or None.
 
     Returns
     -------
@@ -120,7 +123,7 @@ def power(design: Design):
         return None
     budget = operating_point(design)
     try:
-        paper = supply_for_power(design, 7.6)
+        paper = supply_for_power(design, PAPER_INPUT_POWER)
     except InputError:
         paper = None
     return budget, paper

@@ -140,7 +140,8 @@ def _power(design: Design) -> Section:
     if paper is not None:
         volts, at = paper
         items.append(TextItem(
-            f"The paper measured 7.6 W in and up to 3.6 W out. The model draws 7.6 W at a "
+            f"The paper measured {studies.PAPER_INPUT_POWER:g} W in and up to 3.6 W out. The "
+            f"model draws {studies.PAPER_INPUT_POWER:g} W at a "
             f"{volts:.2f} V supply, where it delivers {at.delivered_power:.2f} W "
             f"({100 * at.efficiency:.1f} %); at the design's {budget.supply_voltage:g} V it "
             f"draws {budget.supply_power:.1f} W: with linear regulators the supply sets "
