@@ -108,7 +108,8 @@ def width_study(design: Design, widths=(0.02, 0.03, 0.04, 0.05, 0.06, 0.07, 0.08
     widths : sequence of float, optional
         TX widths [m] (default the paper's 2-8 cm).
     metal : str or None, optional
-        The name of the design's object to add (default "motors"); None: the first.
+        The name of the design's object to add (default "motors"); None: the first. A
+        name the design has no object of gives NaN for "with".
 
     Returns
     -------
@@ -121,7 +122,8 @@ def width_study(design: Design, widths=(0.02, 0.03, 0.04, 0.05, 0.06, 0.07, 0.08
         variant = dataclasses.replace(design, tx=dataclasses.replace(design.tx, width=width),
                                       metal=tuple(m for m in design.metal if m.name == name))
         effects = metal_effects(variant)
-        out.append((float(width), effects[0].max_efficiency, effects[1].max_efficiency))
+        with_ = effects[1].max_efficiency if len(effects) > 1 else float("nan")
+        out.append((float(width), effects[0].max_efficiency, with_))
     return out
 
 

@@ -20,7 +20,6 @@ Level 3: each study calls the pipelines of :mod:`wptskin.environment`,
 
 from __future__ import annotations
 
-import dataclasses
 import math
 from types import SimpleNamespace
 
@@ -56,15 +55,7 @@ def width(design: Design, widths=PAPER_WIDTHS):
         without such metal the third value is NaN.
     """
     motors = [m.name for m in design.metal if m.under_units]
-    if motors:
-        return environment.width_study(design, widths, metal=motors[0])
-    rows = []
-    for w in widths:
-        variant = dataclasses.replace(design, tx=dataclasses.replace(design.tx, width=w),
-                                      metal=())
-        rows.append((float(w), environment.metal_effects(variant)[0].max_efficiency,
-                     math.nan))
-    return rows
+    return environment.width_study(design, widths, metal=motors[0] if motors else "")
 
 
 def paper_experiment_rows(design: Design, groups=("distance", "objects", "bending")):
