@@ -6,7 +6,9 @@ Design is immutable. Folder conftests add their own (``tests/sweep``: grids and 
 reference run).
 """
 
+import io
 import os
+import sys
 import tempfile
 from pathlib import Path
 
@@ -79,3 +81,25 @@ def line_of():
 
     return find
 
+
+
+class _Terminal(io.StringIO):
+    """A text stream that says it is a terminal (progress bars show only on one)."""
+
+    def isatty(self):
+        return True
+
+
+@pytest.fixture()
+def terminal(monkeypatch):
+    """``terminal()`` replaces ``sys.stderr`` by a new terminal-like stream and returns it.
+
+    Call it in the test's body: pytest's output capture sets ``sys.stderr`` again between
+    a fixture's set-up and the test.
+    """
+    def install():
+        stream = _Terminal()
+        monkeypatch.setattr(sys, "stderr", stream)
+        return stream
+
+    return install

@@ -7,35 +7,47 @@ from wptskin._progress import progress, quiet
 from wptskin.cli import main
 
 
-class Terminal(io.StringIO):
-    def isatty(self):
-        return True
-
-
-def test_a_bar_on_a_terminal_none_in_a_pipe_none_when_quiet(monkeypatch):
-    for stream, shown in ((Terminal(), True), (io.StringIO(), False)):
-        monkeypatch.setattr(sys, "stderr", stream)
-        assert list(progress(range(3), "bending", "radius")) == [0, 1, 2]
-        assert ("bending" in stream.getvalue()) == shown
-    terminal = Terminal()
-    monkeypatch.setattr(sys, "stderr", terminal)
+def test_a_bar_on_a_terminal_none_in_a_pipe_none_when_quiet(monkeypatch, terminal):
+    shown = terminal()
+    assert list(progress(range(3), "bending", "radius")) == [0, 1, 2]
+    assert "bending" in shown.getvalue()
+    pipe = io.StringIO()
+    monkeypatch.setattr(sys, "stderr", pipe)
+    assert list(progress(range(3), "bending", "radius")) == [0, 1, 2]
+    assert pipe.getvalue() == ""
+    shown = terminal()
     with quiet():
         assert list(progress(range(3), "bending", "radius")) == [0, 1, 2]
-    assert terminal.getvalue() == ""
+    assert list(progress(range(3), "bending", "radius", enabled=False)) == [0, 1, 2]
+    assert shown.getvalue() == ""
     with quiet(False):  # not quiet: the bar shows
         list(progress(range(3), "gait", "posture"))
-    assert "gait" in terminal.getvalue()
+    assert "gait" in shown.getvalue()
 
 
-def test_commands_show_their_loops_and_quiet_silences_them(monkeypatch, capsys, kanada_path):
-    terminal = Terminal()
-    monkeypatch.setattr(sys, "stderr", terminal)
+def test_commands_show_their_loops_and_quiet_silences_them(terminal, kanada_path):
+    shown = terminal()
     assert main(["posture", str(kanada_path), "--study", "fitting"]) == 0
-    assert "serpenoid fit" in terminal.getvalue()
-    quiet_terminal = Terminal()
-    monkeypatch.setattr(sys, "stderr", quiet_terminal)
+    assert "serpenoid fit" in shown.getvalue()
+    silent = terminal()
     assert main(["--quiet", "posture", str(kanada_path), "--study", "fitting"]) == 0
-    assert quiet_terminal.getvalue() == ""
+    assert silent.getvalue() == ""
+
+
+def test_the_report_shows_its_sections_on_a_terminal_only(monkeypatch, terminal, tmp_path,
+                                                          kanada_path):
+    args = ["report", str(kanada_path), "--sections", "coils", "--no-pdf"]
+    shown = terminal()
+    assert main([*args, "-o", str(tmp_path / "a")]) == 0
+    assert "report" in shown.getvalue() and "coils" in shown.getvalue()
+    for argv in ([*args, "--quiet"], ["--quiet", *args]):
+        silent = terminal()
+        assert main([*argv, "-o", str(tmp_path / str(len(argv)))]) == 0
+        assert silent.getvalue() == ""
+    pipe = io.StringIO()
+    monkeypatch.setattr(sys, "stderr", pipe)
+    assert main([*args, "-o", str(tmp_path / "b")]) == 0
+    assert "section/s" not in pipe.getvalue()
 
 
 def test_the_first_run_is_announced_until_numba_has_cached_the_kernels(tmp_path):

@@ -15,24 +15,39 @@ __all__ = ["progress", "quiet"]
 _QUIET = contextvars.ContextVar("wptskin_quiet", default=False)
 
 
-def progress(iterable, desc: str, unit: str = "step", total: int | None = None):
+def progress(iterable, desc: str, unit: str = "step", total: int | None = None,
+             enabled: bool = True, initial: int = 0):
     """``iterable`` with a tqdm bar on stderr (none off a terminal or under :func:`quiet`).
+
+    The bar runs no monitor thread, so that process pools started later may still fork.
 
     Parameters
     ----------
-    iterable : iterable
-        What the loop runs over.
+    iterable : iterable or None
+        What the loop runs over; None for a bar moved by hand (``update``).
     desc : str
         The bar's label.
     unit : str, optional
         What one step is ("posture", "width", ...).
     total : int, optional
         The number of steps, if ``iterable`` has no length.
+    enabled : bool, optional
+        False: no bar (a caller's own ``progress=False``).
+    initial : int, optional
+        Steps already done (a resumed sweep).
+
+    Returns
+    -------
+    tqdm.tqdm
+        The wrapped iterable (``set_postfix_str`` names the current step).
     """
     from tqdm import tqdm
 
-    return tqdm(iterable, desc=desc, unit=unit, total=total, leave=False,
-                disable=True if _QUIET.get() else None)
+    class _Bar(tqdm):
+        monitor_interval = 0
+
+    return _Bar(iterable, desc=desc, unit=unit, total=total, initial=initial, leave=False,
+                disable=True if _QUIET.get() or not enabled else None)
 
 
 @contextlib.contextmanager

@@ -100,14 +100,14 @@ def ingest(paths, frequency=extract.DESIGN_FREQUENCY, window: int = 11,
         For the first file or sidecar that cannot be read (naming it), a file with more
         than two ports, or settings that do not match its ports.
     """
-    from tqdm import tqdm
+    from wptskin._progress import progress as progress_bar
 
     paths = list(paths)
     if not paths:
         raise InputError("`paths` must name at least one Touchstone file; got none.")
     override = None if capacitance is None else capacitor_settings(capacitance)
     out = []
-    for path in tqdm(paths, desc="ingest", unit="file", disable=not progress):
+    for path in progress_bar(paths, "ingest", "file", enabled=progress):
         with warnings.catch_warnings():  # kept in measurement.warnings, reported per file
             warnings.simplefilter("ignore", WptskinWarning)
             measurement = read_touchstone(path)

@@ -153,7 +153,7 @@ def gait_power(design: Design, gait: str = "serpentine", steps: int = 16, cycles
     -------
     GaitPower
     """
-    from tqdm import tqdm
+    from wptskin._progress import progress as progress_bar
 
     spec = design.power
     if spec is None:
@@ -169,8 +169,8 @@ def gait_power(design: Design, gait: str = "serpentine", steps: int = 16, cycles
                                                                             bool)
     v_out = spec.regulator.output_voltage
     wall = sequence_wall(design, [backbone for _, backbone in samples])  # one wall kept
-    for t, (placed, backbone) in enumerate(tqdm(samples, desc=f"{gait} gait", unit="posture",
-                                                disable=not progress)):
+    for t, (placed, backbone) in enumerate(progress_bar(samples, f"{gait} gait", "posture",
+                                                        enabled=progress)):
         link = Link.from_design(placed, placed.coils(backbone, wall=wall))
         chain = chain_matrix(link)
         wants = soc < 1.0 if spec.battery is not None else np.zeros(n, bool)

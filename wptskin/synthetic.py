@@ -393,7 +393,7 @@ def write_synthetic(design: Design, directory, experiments=None,
     list of pathlib.Path
         The Touchstone files written.
     """
-    from tqdm import tqdm
+    from wptskin._progress import progress as progress_bar
 
     experiments = paper_experiments(design) if experiments is None else list(experiments)
     directory = Path(directory)
@@ -405,7 +405,7 @@ def write_synthetic(design: Design, directory, experiments=None,
     ports = experiment_ports(design)
     freq = np.asarray(frequency, dtype=float)
     written = []
-    for e in tqdm(experiments, desc="synthetic files", unit="file", disable=not progress):
+    for e in progress_bar(experiments, "synthetic files", "file", enabled=progress):
         z = with_vna_noise(freq, synthetic_impedance(design, e, freq), noise, _seed(e.name))
         c = e.conditions
         what = (f"distance {100 * c.distance:g} cm, posture {c.posture}"

@@ -76,11 +76,12 @@ def test_zipped_sweep_has_case_dimension_with_parameter_coordinates(design, seri
     assert ds.attrs["grid_kind"] == "zipped"
 
 
-def test_design_file_path_and_progress_bar(capsys, kanada_path):
+def test_design_file_path_and_progress_bar(terminal, kanada_path):
+    shown = terminal()
     ds = run_sweep(kanada_path, cartesian({"rx.turns": [3, 4]}), workers=1, progress=True,
                    outputs=["rx_inductance"])
     assert ds["rx_inductance"].values[0] < ds["rx_inductance"].values[1]
-    assert "2/2" in capsys.readouterr().err
+    assert "sweep kanada2025" in shown.getvalue()
 
 
 def test_failing_case_is_nan_with_error_and_warning(design):

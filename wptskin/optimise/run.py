@@ -56,13 +56,14 @@ from scipy.optimize import differential_evolution, minimize
 
 import wptskin
 from wptskin import _validate
+from wptskin._progress import progress as progress_bar
 from wptskin.design import Design
 from wptskin.errors import FileFormatError, InputError, WptskinError
 from wptskin.iotools._atomic import atomic_path
 from wptskin.optimise.constraints import CONSTRAINTS
 from wptskin.optimise.objectives import COSTS, OBJECTIVES
 from wptskin.sweep.parameters import apply_parameters, check_parameters
-from wptskin.sweep.run import ProgressBar, design_digest, pool_context
+from wptskin.sweep.run import design_digest, pool_context
 
 __all__ = ["Problem", "Evaluation", "OptimisationResult", "evaluate", "optimise",
            "sensitivity", "METHODS", "LOCAL_METHODS"]
@@ -417,7 +418,7 @@ class _Runner:
         self._executor = None
         self._client = None
         self._own_client = False
-        self.bar = ProgressBar(total=total, unit="eval", desc=desc) if progress else None
+        self.bar = progress_bar(None, desc, "eval", total=total) if progress else None
 
     def __enter__(self):
         return self

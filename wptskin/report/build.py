@@ -574,11 +574,11 @@ def build_document(design: Design, progress: bool = True, calibration=(), sectio
 
 def _build(design: Design, progress: bool, calibration, names, workers):
     """The sections of the report, in order (arguments as :func:`build_document`)."""
-    from tqdm import tqdm
+    from wptskin._progress import progress as progress_bar
 
     memo = _Memo(design, workers)
     built = []
-    bar = tqdm(names, desc="report", unit="section", disable=not progress)
+    bar = progress_bar(names, "report", "section", enabled=progress)
     for name in bar:
         bar.set_postfix_str(name)
         built.append(_run_section(memo, name))

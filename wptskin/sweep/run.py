@@ -48,10 +48,10 @@ from pathlib import Path
 
 import numpy as np
 import xarray as xr
-from tqdm.auto import tqdm
 
 import wptskin
 from wptskin import _validate
+from wptskin._progress import progress as progress_bar
 from wptskin.design import Design
 from wptskin.errors import FileFormatError, InputError, WptskinError, WptskinWarning
 from wptskin.iotools import read_design
@@ -65,7 +65,7 @@ from wptskin.sweep.parameters import (
     parameters_for,
 )
 
-__all__ = ["run_sweep", "save_sweep", "load_sweep", "design_digest", "pool_context", "ProgressBar"]
+__all__ = ["run_sweep", "save_sweep", "load_sweep", "design_digest", "pool_context"]
 
 #: The name of the per-case error variable.
 ERROR = "error"
@@ -276,12 +276,6 @@ def pool_context():
     return multiprocessing.get_context("spawn")
 
 
-class ProgressBar(tqdm):
-    """tqdm without its monitor thread, so that later pools may still fork."""
-
-    monitor_interval = 0
-
-
 def _serial(design, cases, indices, evaluate, outputs) -> Iterator[tuple[int, dict]]:
     for i in indices:
         yield i, _run_case(design, cases[i], evaluate, outputs)
@@ -474,18 +468,16 @@ def run_sweep(design, grid: Grid, outputs=None, checkpoint=None, scheduler=None,
                              f"run in worker processes; got {evaluate!r} ({err}). Use "
                              f"workers=1 to run it in this process.") from err
         stream = _pool(design, cases, todo, evaluate, outputs, min(workers, len(todo)))
-    bar = ProgressBar(total=len(cases), initial=len(records), unit="case",
-               desc=f"sweep {design.name}") if progress else None
+    bar = progress_bar(None, f"sweep {design.name}", "case", total=len(cases),
+                       initial=len(records), enabled=progress)
     try:
         for index, record in stream:
             if checkpoint is not None:
                 _write_case(checkpoint, index, record)
             records[index] = record
-            if bar is not None:
-                bar.update(1)
+            bar.update(1)
     finally:
-        if bar is not None:
-            bar.close()
+        bar.close()
     dataset = _to_dataset(design, grid, records, outputs, evaluate)
     failed = [i for i in range(len(cases)) if "error" in records[i]]
     if failed:
