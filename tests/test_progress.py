@@ -3,6 +3,8 @@
 import io
 import sys
 
+import numpy as np
+
 from wptskin._progress import progress, quiet
 from wptskin.cli import main
 
@@ -48,6 +50,20 @@ def test_the_report_shows_its_sections_on_a_terminal_only(monkeypatch, terminal,
     monkeypatch.setattr(sys, "stderr", pipe)
     assert main([*args, "-o", str(tmp_path / "b")]) == 0
     assert "section/s" not in pipe.getvalue()
+
+
+def test_a_large_metal_mesh_shows_its_assembly(monkeypatch, terminal):
+    import wptskin.em.metal as metal
+    from wptskin.geometry.bodies import plate
+
+    body = plate(0.04, 0.04, 1e-3, center=(0, 0, 0), cells=12)
+    monkeypatch.setattr(metal, "_ROWS", 64)
+    monkeypatch.setattr(metal, "_PROGRESS_BRANCHES", 100)
+    shown = terminal()
+    full = metal.branch_inductance(body.segments, 0.2 * body.widths)
+    assert "metal mesh" in shown.getvalue()
+    monkeypatch.setattr(metal, "_ROWS", len(full))  # one block: the same matrix
+    assert np.array_equal(metal.branch_inductance(body.segments, 0.2 * body.widths), full)
 
 
 def test_the_first_run_is_announced_until_numba_has_cached_the_kernels(tmp_path):

@@ -17,6 +17,7 @@ a continuous sheet only on the scale of a cell.
 
 import numpy as np
 import pytest
+import scipy.linalg
 from scipy.spatial.transform import Rotation
 
 from wptskin.constants import MU0
@@ -186,6 +187,57 @@ def test_moving_coils_and_bodies_together(two_coils_and_metal):
     moved = metal_impedance([c.rotated(rot).translated(shift) for c in coils],
                             [b.rotated(rot).translated(shift) for b in bodies], F)
     np.testing.assert_allclose(moved, dz, rtol=1e-9)
+
+
+def test_the_bodies_system_is_built_once_and_reused_exactly(monkeypatch, loop):
+    import wptskin.em.metal as metal
+
+    body = copper_plate(8)
+    fresh = [solve_metal([loop.translated((0, dx, 0))], [body], [F, 2 * F])
+             for dx in (0.0, 0.004)]
+    built = []
+    original = metal.branch_inductance
+    monkeypatch.setattr(metal, "branch_inductance",
+                        lambda *a: built.append(1) or original(*a))
+    metal._SYSTEMS.clear()
+    for dx, reference in zip((0.0, 0.004), fresh, strict=True):  # coils moved, metal fixed
+        again = solve_metal([loop.translated((0, dx, 0))], [body], [F, 2 * F])
+        assert np.array_equal(again.dz, reference.dz)
+        assert np.array_equal(again.transfer, reference.transfer)
+    assert len(built) == 1  # the branch inductances once for both coil positions
+    # the factorised solve is the direct one of Z_mm (to rounding)
+    system = metal._mesh_system([body], "slab")
+    r_b = (surface_impedance(SIGMA_CU, 1.0, 1e-3, F) * system.lengths / system.widths)
+    z_mm = 1j * OMEGA * system.l_mm + (system.ct @ np.diag(r_b) @ system.c)
+    rhs = np.arange(1.0, 1 + len(z_mm))
+    np.testing.assert_allclose(scipy.linalg.lu_solve(system.factor(F), rhs),
+                               np.linalg.solve(z_mm, rhs), rtol=1e-10)
+
+
+def test_one_wall_solved_in_eigenmodes_as_by_direct_factorisation(monkeypatch, loop):
+    import wptskin.em.metal as metal
+
+    freqs = np.array([1e5, 1e6, F, 3e7])
+    steel = plate(0.04, 0.04, 2e-4, center=(0, 0, 0), cells=7, conductor="stainless")
+    bodies = [copper_plate(8), copper_plate(6, side=0.03).translated((0, 0, -0.004))]
+    original = metal._MeshSystem.__init__
+
+    def direct(self, *args):  # the LU factorisation per frequency, never the modes
+        original(self, *args)
+        self.modes = None
+
+    for same in (bodies, [bodies[0], steel.translated((0, 0, -0.01))]):
+        metal._SYSTEMS.clear()
+        fast = solve_metal([loop], same, freqs)
+        assert (metal._mesh_system(same, "slab").modes is not None) == (same is bodies)
+        metal._SYSTEMS.clear()
+        monkeypatch.setattr(metal._MeshSystem, "__init__", direct)
+        slow = solve_metal([loop], same, freqs)
+        monkeypatch.undo()
+        np.testing.assert_allclose(fast.dz, slow.dz, rtol=1e-10, atol=0)
+        np.testing.assert_allclose(fast.transfer, slow.transfer, rtol=0,
+                                   atol=1e-10 * np.abs(slow.transfer).max())
+    metal._SYSTEMS.clear()
 
 
 def test_frequencies_and_surface_impedance_models(loop):

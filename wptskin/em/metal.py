@@ -53,7 +53,9 @@ S. Ramo, J. R. Whinnery, T. Van Duzer, *Fields and Waves in Communication Electr
 
 from __future__ import annotations
 
+import hashlib
 import math
+from collections import OrderedDict
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -82,30 +84,45 @@ GMD_STRIP = math.exp(-1.5)
 _jit = numba.njit(cache=True, nogil=True)
 
 
-@_jit
 def branch_inductance(seg, radius):
     """Neumann matrix of straight branches, shape (e, e) [m] (times mu0/4pi for henries).
 
     ``seg`` (e, 2, 3) [m]; ``radius`` (e,) the equivalent radius of each branch [m] for
-    its self term (reduced kernel). The upper triangle is filled in row blocks of 64 and
-    mirrored.
+    its self term (reduced kernel). The upper triangle is filled in row blocks and
+    mirrored; a mesh of over :data:`_PROGRESS_BRANCHES` branches shows a progress bar
+    over the blocks.
     """
     e = seg.shape[0]
     out = np.empty((e, e))
-    block = 64
-    for lo in range(0, e, block):
-        hi = min(lo + block, e)
-        for i in range(lo, hi):
-            d = seg[i, 1] - seg[i, 0]
-            out[i, i] = _segments.self_segment(math.sqrt(d[0] ** 2 + d[1] ** 2 + d[2] ** 2),
-                                               radius[i])
-        for i in range(lo, hi):
-            p0, p1 = seg[i, 0], seg[i, 1]
-            for j in range(i + 1, e):
-                value = _segments.pair(p0, p1, seg[j, 0], seg[j, 1], 0.0)
-                out[i, j] = value
-                out[j, i] = value
+    starts = range(0, e, _ROWS)
+    if e > _PROGRESS_BRANCHES:
+        from wptskin._progress import progress
+
+        starts = progress(starts, "metal mesh", "block")
+    for lo in starts:
+        _branch_rows(seg, radius, lo, min(lo + _ROWS, e), out)
     return out
+
+
+#: Rows of the branch matrix filled per call of the compiled kernel, and the mesh size
+#: from which the assembly shows a progress bar.
+_ROWS, _PROGRESS_BRANCHES = 256, 3000
+
+
+@_jit
+def _branch_rows(seg, radius, lo, hi, out):
+    """Rows lo..hi of :func:`branch_inductance` (their upper triangle and its mirror)."""
+    e = seg.shape[0]
+    for i in range(lo, hi):
+        d = seg[i, 1] - seg[i, 0]
+        out[i, i] = _segments.self_segment(math.sqrt(d[0] ** 2 + d[1] ** 2 + d[2] ** 2),
+                                           radius[i])
+    for i in range(lo, hi):
+        p0, p1 = seg[i, 0], seg[i, 1]
+        for j in range(i + 1, e):
+            value = _segments.pair(p0, p1, seg[j, 0], seg[j, 1], 0.0)
+            out[i, j] = value
+            out[j, i] = value
 
 
 @_jit
@@ -304,37 +321,126 @@ def solve_metal(coils: Sequence[Filament], bodies: Sequence[Body], frequency,
     -------
     MetalSolution
         ``dz`` of shape (F, n, n) [ohm] (F = 1 for a scalar frequency) and the transfer
-        from coil currents to branch currents. The branch inductances are assembled once
-        and reused at every frequency.
+        from coil currents to branch currents.
+
+    Notes
+    -----
+    Everything that depends on the bodies alone (the branch inductances, the loop basis
+    and the solution of Z_mm: its eigenmodes when every body has the same wall, else its
+    LU factorisation per frequency, see :class:`_MeshSystem`) is assembled once per set
+    of bodies and kept for the process's later calls with the same bodies
+    (:func:`_mesh_system`), so that coils moved over fixed metal (a width study, an
+    optimisation) and further frequencies only add the coils' coupling and products of
+    small matrices. A kept system gives the same result bit for bit.
     """
     coil_list, body_list = _check(coils, bodies)
     freq = np.atleast_1d(_validate.frequencies(frequency, positive=True)).ravel()
     _validate.one_of(sheet, SHEETS, "sheet")
-    seg = np.ascontiguousarray(np.concatenate([b.segments for b in body_list]))
-    widths = np.concatenate([b.widths for b in body_list])
-    lengths = np.concatenate([b.lengths for b in body_list])
-    lb = MU0 / (4 * np.pi) * branch_inductance(seg, GMD_STRIP * widths)
+    system = _mesh_system(body_list, sheet)
     mbc = MU0 / (4 * np.pi) * np.stack(
-        [coil_branch(c.line_segments, c.arc_rows, seg) for c in coil_list], axis=1)
-    c = scipy.sparse.block_diag([loop_matrix(b) for b in body_list], format="csc")
-    ct = c.T.tocsr()
-    l_mm = np.asarray(ct @ np.asarray(ct @ lb).T).T  # C^T L_b C (L_b symmetric)
-    m_mc = np.asarray(ct @ mbc)
+        [coil_branch(c.line_segments, c.arc_rows, system.segments) for c in coil_list],
+        axis=1)
+    m_mc = np.asarray(system.ct @ mbc)
     n = len(coil_list)
     dz = np.empty((len(freq), n, n), dtype=complex)
-    transfer = np.empty((len(freq), len(seg), n), dtype=complex)
-    for k, f in enumerate(freq):
-        omega = 2 * np.pi * f
+    transfer = np.empty((len(freq), system.segments.shape[0], n), dtype=complex)
+    if system.modes is not None:  # one wall material: Z_mm diagonal in the modes
+        lam, v, cv = system.modes
+        p = v.T @ m_mc
+        for k, f in enumerate(freq):
+            jw = 2j * np.pi * f
+            a = -jw * p / (jw * lam + system.surface(f))[:, None]  # modal currents
+            dz[k] = jw * (p.T @ a)
+            transfer[k] = cv @ a
+    else:
+        for k, f in enumerate(freq):
+            z_mc = 2j * np.pi * f * m_mc
+            i_m = -scipy.linalg.lu_solve(system.factor(f), z_mc)  # loop currents per amp
+            dz[k] = z_mc.T @ i_m
+            transfer[k] = system.c @ i_m
+    return MetalSolution(freq, dz, tuple(body_list), transfer)
+
+
+class _MeshSystem:
+    """The bodies' half of the PEEC system: loop basis, C^T L_b C and its solution.
+
+    When every body has the same wall (conductor and thickness), R_b = Zs(f) D with D
+    = diag(l / w) and Z_mm = j omega L_mm + Zs(f) G, G = C^T D C symmetric positive
+    definite. The generalised eigenvectors, L_mm V = G V Lambda with V^T G V = I, then
+    diagonalise Z_mm at every frequency, Z_mm^-1 = V (j omega Lambda + Zs I)^-1 V^T:
+    ``modes`` holds (Lambda, V, C V), one decomposition for every frequency and coil.
+    Otherwise ``modes`` is None and ``factor(f)`` is the LU factorisation of Z_mm at
+    ``f`` [Hz], kept for the last :data:`_FACTORS_KEPT` frequencies asked.
+    """
+
+    def __init__(self, bodies: list[Body], sheet: str):
+        self.bodies, self.sheet = bodies, sheet
+        self.segments = np.ascontiguousarray(np.concatenate([b.segments for b in bodies]))
+        self.widths = np.concatenate([b.widths for b in bodies])
+        self.lengths = np.concatenate([b.lengths for b in bodies])
+        lb = MU0 / (4 * np.pi) * branch_inductance(self.segments, GMD_STRIP * self.widths)
+        self.c = scipy.sparse.block_diag([loop_matrix(b) for b in bodies], format="csc")
+        self.ct = self.c.T.tocsr()
+        self.l_mm = np.asarray(self.ct @ np.asarray(self.ct @ lb).T).T  # L_b symmetric
+        self._factors: OrderedDict[float, tuple] = OrderedDict()
+        self.modes = None
+        if len({_wall(b) for b in bodies}) == 1:
+            g = (self.ct @ scipy.sparse.diags(self.lengths / self.widths) @ self.c).toarray()
+            lam, v = scipy.linalg.eigh(self.l_mm, g, check_finite=False)
+            self.modes = (lam, v, np.asarray(self.c @ v))
+
+    def surface(self, f: float):
+        """The surface impedance of the bodies' common wall at ``f`` [ohm]."""
+        b = self.bodies[0]
+        return surface_impedance(b.conductor.conductivity, b.conductor.relative_permeability,
+                                 b.thickness, f, self.sheet)
+
+    def factor(self, f: float) -> tuple:
+        """The LU factorisation of Z_mm at ``f`` [Hz] (``scipy.linalg.lu_factor``)."""
+        if f in self._factors:
+            self._factors.move_to_end(f)
+            return self._factors[f]
         r_b = np.concatenate([surface_impedance(b.conductor.conductivity,
                                                 b.conductor.relative_permeability,
-                                                b.thickness, f, sheet) * np.ones(b.n_edges)
-                              for b in body_list]) * lengths / widths
-        z_mm = 1j * omega * l_mm + (ct @ scipy.sparse.diags(r_b) @ c).toarray()
-        z_mc = 1j * omega * m_mc
-        i_m = -scipy.linalg.solve(z_mm, z_mc, assume_a="sym")  # loop currents per amp
-        dz[k] = z_mc.T @ i_m
-        transfer[k] = c @ i_m
-    return MetalSolution(freq, dz, tuple(body_list), transfer)
+                                                b.thickness, f, self.sheet)
+                              * np.ones(b.n_edges) for b in self.bodies])
+        r_b = r_b * self.lengths / self.widths
+        z_mm = 2j * np.pi * f * self.l_mm + (self.ct @ scipy.sparse.diags(r_b)
+                                             @ self.c).toarray()
+        factor = scipy.linalg.lu_factor(z_mm, check_finite=False)
+        self._factors[f] = factor
+        while len(self._factors) > _FACTORS_KEPT:
+            self._factors.popitem(last=False)
+        return factor
+
+
+def _wall(body: Body) -> tuple:
+    """What a body's surface impedance depends on: conductor and thickness."""
+    return (body.conductor.conductivity, body.conductor.relative_permeability,
+            body.thickness)
+
+
+#: Body sets whose systems a process keeps, and frequencies factorised per set.
+_SYSTEMS_KEPT, _FACTORS_KEPT = 4, 4
+_SYSTEMS: OrderedDict[str, _MeshSystem] = OrderedDict()
+
+
+def _mesh_system(bodies: list[Body], sheet: str) -> _MeshSystem:
+    """The system of ``bodies`` (built, or the one kept from an identical set)."""
+    h = hashlib.sha256(sheet.encode())
+    for b in bodies:
+        h.update(f"{b.n_nodes} {b.n_edges} {_wall(b)!r}".encode())
+        for array in (b.nodes, b.edges, b.widths):
+            h.update(f"{array.dtype.str} {array.shape}".encode())
+            h.update(np.ascontiguousarray(array).tobytes())
+    key = h.hexdigest()
+    if key in _SYSTEMS:
+        _SYSTEMS.move_to_end(key)
+    else:
+        _SYSTEMS[key] = _MeshSystem(bodies, sheet)
+        while len(_SYSTEMS) > _SYSTEMS_KEPT:
+            _SYSTEMS.popitem(last=False)
+    return _SYSTEMS[key]
 
 
 def metal_impedance(coils: Sequence[Filament], bodies: Sequence[Body], frequency,
