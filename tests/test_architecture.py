@@ -7,7 +7,10 @@ from pathlib import Path
 
 import pytest
 
-PACKAGE = Path(__file__).parents[1] / "wptskin"
+from tests.conftest import ROOT
+
+# Collected at import time (one test per module), so not the ``root`` fixture.
+PACKAGE = ROOT / "wptskin"
 
 # Each layer may import only the layers listed for it (and itself).
 ALLOWED = {
@@ -102,12 +105,12 @@ def loaded_by(argv) -> list[str]:
     return ast.literal_eval(out)  # a printed list of names
 
 
-def test_commands_load_only_what_they_need():
+def test_commands_load_only_what_they_need(kanada_path):
     # --help parses nothing: no units, no numerics beyond numpy
     assert loaded_by(["--help"]) == []
     # check parses units (pint, which itself imports dask, jinja2 and scipy when they are
     # installed) but computes no field: no numba, plots, networks or datasets
-    assert set(loaded_by(["check", "coil_designs/kanada2025.toml"])) <= {
+    assert set(loaded_by(["check", str(kanada_path)])) <= {
         "pint", "dask", "jinja2", "scipy"}
 
 

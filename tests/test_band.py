@@ -2,17 +2,14 @@
 
 import dataclasses
 import warnings
-from pathlib import Path
 
 import numpy as np
 import pytest
 
 from wptskin.circuit import ISM_BANDS, ism_band, nearest_ism_band
 from wptskin.errors import InputError, WptskinWarning
-from wptskin.iotools import parse_design, read_design
+from wptskin.iotools import parse_design
 from wptskin.link import BAND_TOLERANCE, Link, drive_configuration, link_summary
-
-KANADA = Path(__file__).parents[1] / "coil_designs" / "kanada2025.toml"
 
 
 def test_itu_ism_bands_are_ordered_and_hold_their_centres():
@@ -36,8 +33,8 @@ def test_frequencies_between_bands():
 
 
 @pytest.fixture(scope="module")
-def bare():
-    return dataclasses.replace(read_design(KANADA), metal=())
+def bare(kanada):
+    return dataclasses.replace(kanada, metal=())
 
 
 def _independent_band(design, low, high):
@@ -88,10 +85,10 @@ def test_a_frequency_in_no_band_warns_and_skips_the_check(bare):
     assert summary.band is None and summary.band_frequency.size == 0
 
 
-def test_band_in_the_design_file(tmp_path):
-    text = KANADA.read_text().replace('frequency = "6.78 MHz"',
-                                      'frequency = "10 MHz"\nband = ["9.9 MHz", "10.1 MHz"]',
-                                      1)
+def test_band_in_the_design_file(tmp_path, kanada_path):
+    text = kanada_path.read_text().replace('frequency = "6.78 MHz"',
+                                           'frequency = "10 MHz"\nband = ["9.9 MHz", "10.1 MHz"]',
+                                           1)
     assert read_design_text(text).band == (9.9e6, 10.1e6)
     bad = text.replace('band = ["9.9 MHz", "10.1 MHz"]', 'band = ["10.1 MHz", "9.9 MHz"]')
     with pytest.raises(InputError, match=r"design.toml:13: `design.band` must be \[low, high\]"):

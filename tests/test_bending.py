@@ -1,5 +1,3 @@
-from pathlib import Path
-
 import numpy as np
 import pytest
 
@@ -10,16 +8,14 @@ from wptskin.bending import (
     obstacle_series,
     posture_result,
 )
-from wptskin.iotools import read_design
 from wptskin.link import link_summary
 from wptskin.posture import c_shape, straight
 
-KANADA = Path(__file__).parents[1] / "coil_designs" / "kanada2025.toml"
-
 
 @pytest.fixture(scope="module")
-def design():
-    return read_design(KANADA)
+def design(kanada):
+    """The paper's design (the root conftest's ``kanada``)."""
+    return kanada
 
 
 @pytest.fixture(scope="module")

@@ -9,8 +9,6 @@ import pytest
 import wptskin
 from wptskin.cli import main
 
-KANADA = Path(__file__).parents[1] / "coil_designs" / "kanada2025.toml"
-
 
 def test_version(capsys):
     with pytest.raises(SystemExit) as info:
@@ -27,32 +25,32 @@ def test_help_lists_commands(capsys):
     assert "check" in out and "geometry" in out
 
 
-def test_check_prints_table(capsys):
-    assert main(["check", str(KANADA)]) == 0
+def test_check_prints_table(capsys, kanada_path):
+    assert main(["check", str(kanada_path)]) == 0
     out = capsys.readouterr().out
     assert "DC resistance" in out and "wire length" in out and "RX fixed unit" in out
 
 
-def test_check_json_matches_table(capsys):
-    assert main(["check", str(KANADA), "--json"]) == 0
+def test_check_json_matches_table(capsys, kanada_path):
+    assert main(["check", str(kanada_path), "--json"]) == 0
     data = json.loads(capsys.readouterr().out)
     assert [c["name"] for c in data["coils"]] == ["TX", "RX unit 1", "RX unit 2",
                                                   "RX fixed unit", "drive loop"]
     assert data["coils"][0]["turns"] == 2 and data["units"]["wire_length"] == "m"
 
 
-def test_geometry_writes_png(tmp_path, capsys):
+def test_geometry_writes_png(tmp_path, capsys, kanada_path):
     out = tmp_path / "g.png"
-    assert main(["geometry", str(KANADA), "-o", str(out), "--dpi", "50"]) == 0
+    assert main(["geometry", str(kanada_path), "-o", str(out), "--dpi", "50"]) == 0
     assert out.read_bytes()[:4] == b"\x89PNG"
     assert capsys.readouterr().out.strip() == f"wrote {out}"
-    assert main(["geometry", str(KANADA), "-o", str(out), "--json", "--dpi", "50"]) == 0
+    assert main(["geometry", str(kanada_path), "-o", str(out), "--json", "--dpi", "50"]) == 0
     assert json.loads(capsys.readouterr().out)["output"] == str(out)
 
 
-def test_bad_design_is_one_line_on_stderr_and_exit_1(tmp_path, capsys):
+def test_bad_design_is_one_line_on_stderr_and_exit_1(tmp_path, capsys, kanada_path):
     bad = tmp_path / "bad.toml"
-    head, tx = KANADA.read_text().split("\n[tx]\n")
+    head, tx = kanada_path.read_text().split("\n[tx]\n")
     bad.write_text(head + "\n[tx]\n" + tx.replace('width = "4 cm"', 'width = "4 kg"', 1))
     assert main(["check", str(bad)]) == 1
     captured = capsys.readouterr()
@@ -67,9 +65,9 @@ def test_debug_shows_traceback(tmp_path):
         main(["--debug", "check", str(tmp_path / "missing.toml")])
 
 
-def test_bad_arguments_exit_2(capsys):
+def test_bad_arguments_exit_2(capsys, kanada_path):
     with pytest.raises(SystemExit) as info:
-        main(["geometry", str(KANADA)])  # no -o
+        main(["geometry", str(kanada_path)])  # no -o
     assert info.value.code == 2
     assert "required" in capsys.readouterr().err
     with pytest.raises(SystemExit) as info:
@@ -77,25 +75,25 @@ def test_bad_arguments_exit_2(capsys):
     assert info.value.code == 2
 
 
-def test_console_script_is_installed():
+def test_console_script_is_installed(kanada_path):
     exe = shutil.which("wptskin", path=str(Path(sys.executable).parent))
     assert exe is not None, "the wptskin console script is not installed beside python"
-    run = subprocess.run([exe, "check", str(KANADA), "--json"], capture_output=True,
+    run = subprocess.run([exe, "check", str(kanada_path), "--json"], capture_output=True,
                          text=True, check=False)
     assert run.returncode == 0, run.stderr
     assert json.loads(run.stdout)["coils"][0]["name"] == "TX"
 
 
-def test_inductance_prints_l_m_k_r_q(capsys):
-    assert main(["inductance", str(KANADA)]) == 0
+def test_inductance_prints_l_m_k_r_q(capsys, kanada_path):
+    assert main(["inductance", str(kanada_path)]) == 0
     out = capsys.readouterr().out
     for label in ("L ", "R DC", "R skin", "Q ", "M to TX", "k to RX unit 1"):
         assert label in out
     assert "frequency: 6.78 MHz" in out
 
 
-def test_inductance_json_and_frequency_option(capsys):
-    assert main(["inductance", str(KANADA), "--json", "--frequency", "1 MHz"]) == 0
+def test_inductance_json_and_frequency_option(capsys, kanada_path):
+    assert main(["inductance", str(kanada_path), "--json", "--frequency", "1 MHz"]) == 0
     data = json.loads(capsys.readouterr().out)
     assert data["frequency"] == pytest.approx(1e6, rel=1e-12, abs=0)
     tx = data["coils"][0]
@@ -103,16 +101,16 @@ def test_inductance_json_and_frequency_option(capsys):
     assert 0 < tx["k_to_rx_unit_1"] < 1 and tx["q"] > 10
 
 
-def test_inductance_rejects_a_frequency_with_the_wrong_unit(capsys):
+def test_inductance_rejects_a_frequency_with_the_wrong_unit(capsys, kanada_path):
     with pytest.raises(SystemExit) as info:
-        main(["inductance", str(KANADA), "--frequency", "1 kg"])
+        main(["inductance", str(kanada_path), "--frequency", "1 kg"])
     assert info.value.code == 2
     assert "`--frequency` must be a frequency" in capsys.readouterr().err
 
 
-def test_field_writes_png_and_reports_rx_fields(tmp_path, capsys):
+def test_field_writes_png_and_reports_rx_fields(tmp_path, capsys, kanada_path):
     out = tmp_path / "field.png"
-    assert main(["field", str(KANADA), "-o", str(out), "--current", "2 A", "--dpi", "40",
+    assert main(["field", str(kanada_path), "-o", str(out), "--current", "2 A", "--dpi", "40",
                  "--json"]) == 0
     data = json.loads(capsys.readouterr().out)
     assert out.read_bytes()[:4] == b"\x89PNG"
@@ -121,19 +119,19 @@ def test_field_writes_png_and_reports_rx_fields(tmp_path, capsys):
     assert all(0 < b < 1e-3 for b in data["field_at_rx_centres"].values())
 
 
-def test_link_prints_efficiencies(capsys):
-    assert main(["link", str(KANADA)]) == 0
+def test_link_prints_efficiencies(capsys, kanada_path):
+    assert main(["link", str(kanada_path)]) == 0
     out = capsys.readouterr().out
     for label in ("max efficiency alone", "via drive loop", "optimal load R joint",
                   "band 6.765-6.795 MHz: worst efficiency", "C series TX"):
         assert label in out
 
 
-def test_link_exports_touchstone_and_spice(tmp_path, capsys):
+def test_link_exports_touchstone_and_spice(tmp_path, capsys, kanada_path):
     import skrf
 
     ts, cir = tmp_path / "link.s5p", tmp_path / "link.cir"
-    assert main(["link", str(KANADA), "--json", "--touchstone", str(ts), "--spice", str(cir),
+    assert main(["link", str(kanada_path), "--json", "--touchstone", str(ts), "--spice", str(cir),
                  "--start", "6 MHz", "--stop", "7.5 MHz", "--points", "7"]) == 0
     data = json.loads(capsys.readouterr().out)
     assert data["touchstone"] == str(ts) and data["spice"] == str(cir)
@@ -148,90 +146,93 @@ def test_link_exports_touchstone_and_spice(tmp_path, capsys):
     assert netlist.count("\nK_") == 10 and ".SUBCKT kanada2025 " in netlist
 
 
-def test_posture_shape_and_figure(tmp_path, capsys):
+def test_posture_shape_and_figure(tmp_path, capsys, kanada_path):
     out = tmp_path / "c.png"
-    assert main(["posture", str(KANADA), "--shape", "C", "--radius", "6 cm", "-o", str(out),
+    assert main(["posture", str(kanada_path), "--shape", "C", "--radius", "6 cm", "-o", str(out),
                  "--json"]) == 0
     data = json.loads(capsys.readouterr().out)
     assert [c["name"] for c in data["coils"]] == ["straight", "C r = 6 cm"]
     assert data["coils"][1]["l_tx_change"] < 0 and out.read_bytes()[:4] == b"\x89PNG"
 
 
-def test_posture_needs_a_radius(capsys):
-    assert main(["posture", str(KANADA), "--shape", "S"]) == 1
+def test_posture_needs_a_radius(capsys, kanada_path):
+    assert main(["posture", str(kanada_path), "--shape", "S"]) == 1
     assert "`--radius` must be given for a S shape" in capsys.readouterr().err
 
 
-def test_posture_gait(capsys):
-    assert main(["posture", str(KANADA), "--gait", "serpentine", "--steps", "3"]) == 0
+def test_posture_gait(capsys, kanada_path):
+    assert main(["posture", str(kanada_path), "--gait", "serpentine", "--steps", "3"]) == 0
     assert "worst:" in capsys.readouterr().out
 
 
-def test_posture_fitting_study(tmp_path, capsys):
+def test_posture_fitting_study(tmp_path, capsys, kanada_path):
     out = tmp_path / "fit.png"
-    assert main(["posture", str(KANADA), "--study", "fitting", "-o", str(out), "--json"]) == 0
+    assert main(["posture", str(kanada_path), "--study", "fitting", "-o", str(out), "--json"]) == 0
     data = json.loads(capsys.readouterr().out)
     assert data["N"] == [2, 3, 4, 5] and out.exists()
     mean = data["equal_mean"]
     assert mean[0] > mean[1] > mean[2] > mean[3]  # more arcs fit the serpenoid better
 
 
-SYNTHETIC = Path(__file__).parents[1] / "measurements" / "synthetic"
+@pytest.fixture(scope="module")
+def synthetic(root):
+    """The shipped synthetic measurements."""
+    return root / "measurements" / "synthetic"
 
 
-def test_calibrate_fits_prints_and_draws(tmp_path, capsys):
+def test_calibrate_fits_prints_and_draws(tmp_path, capsys, kanada_path, synthetic):
     out_png = tmp_path / "overlay.png"
-    assert main(["calibrate", str(KANADA), str(SYNTHETIC / "distance_1.5cm.s2p"),
+    assert main(["calibrate", str(kanada_path), str(synthetic / "distance_1.5cm.s2p"),
                  "--fit", "distance_offset", "-o", str(out_png)]) == 0
     out = capsys.readouterr().out
     assert "ports drive, unit 1 (SYNTHETIC DATA)" in out  # ports from the sidecar
     assert "distance offset: 5.0" in out and "Z21 rms residual" in out
     assert "maximum efficiency at 6.78 MHz: measured" in out and "calibrated" in out
     assert out_png.stat().st_size > 10_000
-    assert main(["calibrate", str(KANADA), str(SYNTHETIC / "distance_1.5cm.s2p"),
+    assert main(["calibrate", str(kanada_path), str(synthetic / "distance_1.5cm.s2p"),
                  "--fit", "none", "--json"]) == 0
     data = json.loads(capsys.readouterr().out)
     assert set(data["efficiency"]) == {"measured", "model"} and "values" not in data
-    assert main(["calibrate", str(KANADA), str(SYNTHETIC / "distance_1.5cm.s2p"),
+    assert main(["calibrate", str(kanada_path), str(synthetic / "distance_1.5cm.s2p"),
                  "--fit", "size"]) == 1
     assert "`parameters` must be among" in capsys.readouterr().err
 
 
-def test_synthesize_writes_labelled_files(tmp_path, capsys):
-    assert main(["synthesize", str(KANADA), "-o", str(tmp_path), "--experiment", "bending",
+def test_synthesize_writes_labelled_files(tmp_path, capsys, kanada_path):
+    assert main(["synthesize", str(kanada_path), "-o", str(tmp_path), "--experiment", "bending",
                  "--json"]) == 0
     data = json.loads(capsys.readouterr().out)
     assert data["synthetic"] and len(data["written"]) == 7
     assert sorted(p.suffix for p in tmp_path.iterdir()) == [".s2p"] * 7 + [".toml"] * 7
-    assert main(["synthesize", str(KANADA), "-o", str(tmp_path), "--experiment",
+    assert main(["synthesize", str(kanada_path), "-o", str(tmp_path), "--experiment",
                  "bending"]) == 1
     assert "never overwritten" in capsys.readouterr().err
 
 
-def test_ingest_json(tmp_path, capsys):
-    files = [str(p) for p in sorted(SYNTHETIC.glob("bending_*.s2p"))]
+def test_ingest_json(tmp_path, capsys, synthetic):
+    files = [str(p) for p in sorted(synthetic.glob("bending_*.s2p"))]
     assert main(["ingest", *files, "-o", str(tmp_path), "--json"]) == 0
     data = json.loads(capsys.readouterr().out)
     assert len(data["files"]) == 7 and list(data["experiments"]) == ["bending"]
     assert data["experiments"]["bending"]["title"].endswith("(SYNTHETIC DATA)")
 
 
-def test_budget_prints_the_waterfall_and_draws_it(tmp_path, capsys):
+def test_budget_prints_the_waterfall_and_draws_it(tmp_path, capsys, kanada_path):
     out_png = tmp_path / "budget.png"
-    assert main(["budget", str(KANADA), "-o", str(out_png)]) == 0
+    assert main(["budget", str(kanada_path), "-o", str(out_png)]) == 0
     out = capsys.readouterr().out
     assert "power budget at 9 V" in out and "delivered 3.600 W of" in out
     assert "the reference's 7.6 W in (Kanada et al. 2025, IEEE RA-L (measured)): drawn at a" in out
     assert out_png.stat().st_size > 10_000
-    assert main(["budget", str(KANADA), "--supply", "4.5 V", "--json"]) == 0
+    assert main(["budget", str(kanada_path), "--supply", "4.5 V", "--json"]) == 0
     data = json.loads(capsys.readouterr().out)
     assert data["stages"]["DC supply"] > data["stages"]["delivered to unit 1"] > 0
     assert set(data["units"]) == {"unit 1", "unit 2", "fixed unit"}
 
 
-def test_budget_over_a_gait(tmp_path, capsys):
+def test_budget_over_a_gait(tmp_path, capsys, kanada_path):
     out_png = tmp_path / "gait.png"
-    assert main(["budget", str(KANADA), "--gait", "obstacle", "--duration", "4", "--dt",
+    assert main(["budget", str(kanada_path), "--gait", "obstacle", "--duration", "4", "--dt",
                  "2", "--supply", "3.6 V", "-o", str(out_png)]) == 0
     out = capsys.readouterr().out
     assert "obstacle gait, 3 postures" in out and "brown-outs:" in out
@@ -239,17 +240,17 @@ def test_budget_over_a_gait(tmp_path, capsys):
     assert out_png.stat().st_size > 10_000
 
 
-def test_budget_needs_a_power_table(capsys):
-    fitted = KANADA.parent / "kanada2025_metal.toml"
+def test_budget_needs_a_power_table(capsys, root):
+    fitted = root / "coil_designs" / "kanada2025_metal.toml"
     assert main(["budget", str(fitted)]) == 1
     assert "must have a [power] table" in capsys.readouterr().err
 
 
-def test_sweep_command_writes_netcdf_and_resumes(tmp_path, capsys):
+def test_sweep_command_writes_netcdf_and_resumes(tmp_path, capsys, kanada_path):
     import xarray as xr
 
     sweep = tmp_path / "s.toml"
-    sweep.write_text(f'[sweep]\ndesign = "{KANADA}"\noutputs = ["joint_efficiency"]\n'
+    sweep.write_text(f'[sweep]\ndesign = "{kanada_path}"\noutputs = ["joint_efficiency"]\n'
                      '[sweep.parameters]\n"tx.width" = ["3 cm", "4 cm"]\n'
                      'distance = ["1 cm", "2 cm"]\n')
     out, ckpt = tmp_path / "s.nc", tmp_path / "ckpt"

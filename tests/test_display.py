@@ -2,24 +2,19 @@
 
 import html
 from dataclasses import dataclass
-from pathlib import Path
 
 import numpy as np
 import pytest
 
 from wptskin._display import MAX_REPR, Display, format_value
-from wptskin.iotools import read_design
 from wptskin.link import coil_parameters, link_summary
 from wptskin.power import power_budget
 
-KANADA = Path(__file__).parents[1] / "coil_designs" / "kanada2025.toml"
-
 
 @pytest.fixture(scope="module")
-def results():
-    design = read_design(KANADA)
-    budget = power_budget(design)
-    return [link_summary(design), coil_parameters(design), budget, budget.units[0],
+def results(kanada):
+    budget = power_budget(kanada)
+    return [link_summary(kanada), coil_parameters(kanada), budget, budget.units[0],
             budget.units[0].rectifier, budget.amplifier]
 
 

@@ -30,8 +30,6 @@ from wptskin.extract import (
 )
 from wptskin.iotools import read_touchstone
 
-CORPUS = Path(__file__).parents[1].parent / "shared" / "touchstone" / "corpus"
-
 L1, L2, K, R1, R2 = 2.5e-6, 2.1e-6, 0.073, 1.5, 0.7
 M = K * math.sqrt(L1 * L2)
 F0 = 6.78e6
@@ -61,18 +59,21 @@ def _pair(freq, r21=0.0, caps=(None, None)):
     return z
 
 
-def _corpus(name: str) -> Path:
-    path = CORPUS / name
-    if not path.is_file():
-        pytest.skip(f"corpus file {path} is absent")
-    return path
+@pytest.fixture(scope="module")
+def corpus(root):
+    """``corpus(name)``: a file of ../shared/touchstone/corpus; the test skips if absent."""
+    def find(name: str) -> Path:
+        path = root.parent / "shared" / "touchstone" / "corpus" / name
+        if not path.is_file():
+            pytest.skip(f"corpus file {path} is absent")
+        return path
+
+    return find
 
 
 @pytest.fixture(scope="module")
-def sample():
-    path = CORPUS / "wpt-tools_sample.s2p"
-    if not path.is_file():
-        pytest.skip(f"corpus file {path} is absent")
+def sample(corpus):
+    path = corpus("wpt-tools_sample.s2p")
     with pytest.warns(WptskinWarning):
         return read_touchstone(path)
 
@@ -296,9 +297,9 @@ def test_real_rx_series_resonance_fit(sample):
     assert fit.inductance == pytest.approx(6.03e-6, rel=1e-2)
 
 
-def test_inductor_sweep_at_1_mhz():
+def test_inductor_sweep_at_1_mhz(corpus):
     with pytest.warns(WptskinWarning):
-        meas = read_touchstone(_corpus("ferrite-cores_inductor-sweep.s1p"))
+        meas = read_touchstone(corpus("ferrite-cores_inductor-sweep.s1p"))
     res = one_port(meas)
     est = at_frequency(res, 1e6)
     # MANIFEST.md: about 2.8 uH, Q about 136 at 1 MHz, SRF about 54 MHz (approximate)
@@ -372,8 +373,8 @@ def test_bad_input_raises(call, match):
         call()
 
 
-def test_the_shipped_measurement_is_the_corpus_file_unchanged():
+def test_the_shipped_measurement_is_the_corpus_file_unchanged(root):
     import hashlib
 
-    shipped = Path(__file__).parents[1] / "measurements" / "wpt-tools_sample.s2p"
+    shipped = root / "measurements" / "wpt-tools_sample.s2p"
     assert hashlib.sha256(shipped.read_bytes()).hexdigest().startswith("6a8f1cee9d6f72a7")

@@ -1,4 +1,3 @@
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -8,13 +7,10 @@ from wptskin.errors import WptskinWarning
 from wptskin.iotools import read_design
 from wptskin.link import Link, coil_parameters
 
-KANADA = Path(__file__).parents[1] / "coil_designs" / "kanada2025.toml"
-
 
 @pytest.fixture(scope="module")
-def setup():
-    design = read_design(KANADA)
-    return design, coil_parameters(design)
+def setup(kanada):
+    return kanada, coil_parameters(kanada)
 
 
 def test_parameters_are_the_level_two_results(setup):
@@ -62,9 +58,9 @@ tx_self_capacitance = "2 pF"
 
 
 @pytest.fixture(scope="module")
-def calibrated(tmp_path_factory):
+def calibrated(tmp_path_factory, kanada_path):
     path = tmp_path_factory.mktemp("d") / "cal.toml"
-    text = KANADA.read_text()
+    text = kanada_path.read_text()
     text = text[:text.index("[tuning]")] + text[text.index("# Paper: three joint units"):]
     path.write_text(text + CALIBRATED)
     design = read_design(path)
@@ -151,11 +147,11 @@ def test_link_summary_against_the_zargham_gulak_formula(setup):
     assert summary.band.passed and summary.band.worst <= summary.loop_joint_efficiency
 
 
-def test_link_summary_at_a_design_load(tmp_path):
+def test_link_summary_at_a_design_load(tmp_path, kanada_path):
     from wptskin.link import link_summary
 
-    text = KANADA.read_text().replace("[drive_loop]", '[load]\nresistance = "5 ohm"\n\n'
-                                      "[drive_loop]")
+    text = kanada_path.read_text().replace("[drive_loop]", '[load]\nresistance = "5 ohm"\n\n'
+                                           "[drive_loop]")
     path = tmp_path / "load.toml"
     path.write_text(text)
     summary = link_summary(read_design(path))
@@ -164,11 +160,11 @@ def test_link_summary_at_a_design_load(tmp_path):
     assert summary.input_impedance.real > 0
 
 
-def test_e_series_capacitors_and_their_cost(tmp_path):
+def test_e_series_capacitors_and_their_cost(tmp_path, kanada, kanada_path):
     from wptskin.circuit.tuning import e_series
     from wptskin.link import link_summary
 
-    text = KANADA.read_text().replace('rx = "series"\n',
+    text = kanada_path.read_text().replace('rx = "series"\n',
                                   'rx = "series"\ne_series = "E12"\n', 1)
     path = tmp_path / "e12.toml"
     path.write_text(text)
@@ -181,12 +177,12 @@ def test_e_series_capacitors_and_their_cost(tmp_path):
     # Exact capacitors are optimal; rounded ones (up to ~10 % off) cost efficiency at the
     # same loads, but less than the whole link.
     assert 0 < summary.rounding_cost < summary.loop_joint_efficiency
-    exact = link_summary(read_design(KANADA))
+    exact = link_summary(kanada)
     assert exact.rounding_cost is None
 
 
 @pytest.mark.parametrize("tuning", ["series", "parallel"])
-def test_a_pair_is_the_tx_with_that_rx_alone(tuning):
+def test_a_pair_is_the_tx_with_that_rx_alone(tuning, kanada):
     # "alone" means the other receivers removed, not left open: a parallel-tuned coil
     # with an open port is a resonant loop that would absorb power. Independent check:
     # the same design with only that unit.
@@ -194,8 +190,7 @@ def test_a_pair_is_the_tx_with_that_rx_alone(tuning):
 
     from wptskin.link import link_summary
 
-    base = read_design(KANADA)
-    design = dataclasses.replace(base, tuning=dataclasses.replace(base.tuning, rx=tuning))
+    design = dataclasses.replace(kanada, tuning=dataclasses.replace(kanada.tuning, rx=tuning))
     full = link_summary(design)
     for k, unit in enumerate(design.units):
         single = dataclasses.replace(design, units=(unit,), power=None)
@@ -209,7 +204,7 @@ def test_a_pair_is_the_tx_with_that_rx_alone(tuning):
 
 @pytest.mark.parametrize("name, radius", [("kanada2025.toml", 0.03),
                                           ("examples/short_three_turn.toml", 0.0225)])
-def test_a_bent_coil_keeps_its_winding_s_resistance(name, radius):
+def test_a_bent_coil_keeps_its_winding_s_resistance(name, radius, root):
     """R on a bent body is the straight winding's (same cross-section, same wire length).
 
     The exact solution on the bent filaments (every cross-section solved as it lies)
@@ -218,7 +213,7 @@ def test_a_bent_coil_keeps_its_winding_s_resistance(name, radius):
     """
     from wptskin.bending import shape_chain
 
-    design = read_design(Path(__file__).parents[1] / "coil_designs" / name)
+    design = read_design(root / "coil_designs" / name)
     straight = Link.from_design(design)
     for shape in ("C", "S"):
         bent = Link.from_design(design, design.coils(shape_chain(design, shape, radius)))

@@ -1,22 +1,18 @@
 """The port matrix a VNA sees, against an independent inversion of the full network."""
 
-from pathlib import Path
-
 import numpy as np
 import pytest
 
 from wptskin.errors import InputError
-from wptskin.iotools import read_design
-from wptskin.link import Link
 from wptskin.ports import port_impedance, port_indices, port_names
 
-KANADA = Path(__file__).parents[1] / "coil_designs" / "kanada2025.toml"
 F = np.linspace(6.0e6, 7.5e6, 7)
 
 
 @pytest.fixture(scope="module")
-def link():
-    return Link.from_design(read_design(KANADA))
+def link(kanada_link):
+    """The paper's design's link (the root conftest's ``kanada_link``)."""
+    return kanada_link
 
 
 def test_names_and_indices(link):

@@ -1,14 +1,12 @@
 """The power budget: conservation, consistency, brown-out, and the ngspice transient."""
 
 import dataclasses
-from pathlib import Path
 
 import numpy as np
 import pytest
 
 from wptskin.circuit.amplifier import fundamental_amplitude
 from wptskin.errors import InputError
-from wptskin.iotools import read_design
 from wptskin.iotools.ngspice import ngspice_available
 from wptskin.link import Link
 from wptskin.power import (
@@ -19,12 +17,11 @@ from wptskin.power import (
     unit_demand,
 )
 
-KANADA = Path(__file__).parents[1] / "coil_designs" / "kanada2025.toml"
-
 
 @pytest.fixture(scope="module")
-def design():
-    return read_design(KANADA)
+def design(kanada):
+    """The paper's design (the root conftest's ``kanada``)."""
+    return kanada
 
 
 @pytest.fixture(scope="module")
@@ -126,10 +123,9 @@ def test_regulators_pass_what_they_get_with_given_currents(design, budget):
         lower.supply_power, rel=1e-9, abs=0)
 
 
-def test_no_power_table():
-    plain = read_design(KANADA)
+def test_no_power_table(design):
     with pytest.raises(InputError, match=r"must have a \[power\] table"):
-        operating_point(dataclasses.replace(plain, power=None))
+        operating_point(dataclasses.replace(design, power=None))
 
 
 @pytest.mark.skipif(not ngspice_available(), reason="ngspice is not installed")
@@ -177,13 +173,13 @@ def test_netlist_written_for_the_user(design, tmp_path):
     assert ".tran" in text and text.rstrip().endswith(".end")
 
 
-def test_budget_spice_without_ngspice_is_one_clear_line(tmp_path):
+def test_budget_spice_without_ngspice_is_one_clear_line(tmp_path, kanada_path):
     import os
     import subprocess
     import sys
 
     env = {**os.environ, "PATH": str(tmp_path)}  # nothing on the PATH: no ngspice
-    run = subprocess.run([sys.executable, "-m", "wptskin.cli", "budget", str(KANADA),
+    run = subprocess.run([sys.executable, "-m", "wptskin.cli", "budget", str(kanada_path),
                           "--spice"], capture_output=True, text=True, env=env, check=False)
     assert run.returncode == 1
     assert run.stderr.strip().splitlines() == [run.stderr.strip()]

@@ -1,21 +1,18 @@
 """Power and charge over a gait: bookkeeping, brown-out, moving units."""
 
 import dataclasses
-from pathlib import Path
 
 import numpy as np
 import pytest
 
 from wptskin.errors import InputError
-from wptskin.iotools import read_design
 from wptskin.power_gait import gait_power
-
-KANADA = Path(__file__).parents[1] / "coil_designs" / "kanada2025.toml"
 
 
 @pytest.fixture(scope="module")
-def design():
-    return read_design(KANADA)
+def design(kanada):
+    """The paper's design (the root conftest's ``kanada``)."""
+    return kanada
 
 
 def with_power(design, **changes):

@@ -2,7 +2,6 @@
 
 import dataclasses
 import json
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -16,12 +15,11 @@ from wptskin.posture import c_shape, s_shape, straight
 from wptskin.report.marks import Mark
 from wptskin.report.posture_figures import bending_figure
 
-KANADA = Path(__file__).parents[1] / "coil_designs" / "kanada2025.toml"
-
 
 @pytest.fixture(scope="module")
-def design():
-    return read_design(KANADA)
+def design(kanada):
+    """The paper's design (the root conftest's ``kanada``)."""
+    return kanada
 
 
 @pytest.fixture(scope="module")
@@ -215,8 +213,8 @@ def test_bad_placement_arguments(one_unit):
                        side="concave")
 
 
-def test_cli_posture_on_the_concave_wall(capsys):
-    assert main(["posture", str(KANADA), "--shape", "C", "--radius", "6 cm", "--placement",
+def test_cli_posture_on_the_concave_wall(capsys, kanada_path):
+    assert main(["posture", str(kanada_path), "--shape", "C", "--radius", "6 cm", "--placement",
                  "side", "--side", "concave", "--json"]) == 0
     data = json.loads(capsys.readouterr().out)
     assert [c["name"] for c in data["coils"]] == ["straight", "C r = 6 cm, concave"]
@@ -224,5 +222,5 @@ def test_cli_posture_on_the_concave_wall(capsys):
                                  "body_width": 0.04, "side": "concave"}
     assert data["coils"][1]["l_tx_change"] < 0  # the inner wall shortens
     with pytest.raises(SystemExit) as info:
-        main(["posture", str(KANADA), "--placement", "side", "--side", "outer"])
+        main(["posture", str(kanada_path), "--placement", "side", "--side", "outer"])
     assert info.value.code == 2 and "invalid choice: 'outer'" in capsys.readouterr().err
