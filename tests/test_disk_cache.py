@@ -97,3 +97,31 @@ def test_the_fitting_study_is_the_same_from_the_cache(cache, monkeypatch):
     assert _cache.usage()[0] == 2  # one entry per segment count
     for study in (cold, warm):
         np.testing.assert_array_equal(study.random_rmse, off.random_rmse)
+
+
+def test_the_reports_optimisation_replays_its_evaluations(kanada, cache, monkeypatch):
+    # The report's optimisation keeps its evaluations in the user cache: a second report,
+    # or one of the design with an optimised parameter (the TX width) edited, computes none.
+    import wptskin.optimise.run as run
+    from wptskin.report.build import section
+
+    spec = dataclasses.replace(kanada.optimise, objective="link_efficiency", maxiter=1,
+                               popsize=2, pareto=None)
+    design = dataclasses.replace(kanada, optimise=spec, metal=())
+    first = section(design, "optimisation")
+    kept = sorted(_cache.optimiser_folder().glob("eval-*.json"))
+    assert len(kept) > 4 and _cache.usage()[0] == len(kept)
+
+    computed = []
+    original = run.evaluate
+    monkeypatch.setattr(run, "evaluate", lambda problem, x, cache=None: computed.append(
+        problem.point(x)) or original(problem, x, cache))
+    edited = dataclasses.replace(design, tx=dataclasses.replace(design.tx, width=0.05))
+    again = section(edited, "optimisation")
+    assert computed == [{"tx.width": 0.05}]  # only the edited design's own point is new
+    assert len(list(_cache.optimiser_folder().glob("eval-*.json"))) == len(kept) + 1
+    before, after = first.items[-1].text, again.items[-1].text
+    assert "(0 computed)" in after and "(0 computed)" not in before
+    assert before.splitlines()[-1] == after.splitlines()[-1]  # the optimum's sensitivity
+    assert before.split("\n")[3].split()[1] == after.split("\n")[3].split()[1]  # optimum
+    assert main(["cache", "clear"]) == 0 and _cache.usage() == (0, 0)

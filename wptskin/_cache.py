@@ -26,7 +26,8 @@ from pathlib import Path
 
 import numpy as np
 
-__all__ = ["SCHEMA", "cache_dir", "enabled", "digest", "cached", "clear", "usage"]
+__all__ = ["SCHEMA", "cache_dir", "enabled", "digest", "code_digest", "cached", "clear",
+           "usage", "optimiser_folder"]
 
 #: The layout of the cache's entries; a change makes every older entry unused.
 SCHEMA = 1
@@ -54,6 +55,20 @@ def _source_hash(modules: tuple) -> str:
     h = hashlib.sha256()
     for name in modules:
         h.update(Path(importlib.import_module(name).__file__).read_bytes())
+    return h.hexdigest()
+
+
+@cache
+def code_digest() -> str:
+    """A sha256 (hex) of every source file of the wptskin package.
+
+    For results that depend on the whole model (an optimiser's evaluation of a design).
+    """
+    root = Path(__file__).parent
+    h = hashlib.sha256()
+    for path in sorted(root.rglob("*.py")):
+        h.update(str(path.relative_to(root)).encode())
+        h.update(path.read_bytes())
     return h.hexdigest()
 
 
@@ -158,9 +173,15 @@ def _category(note: dict) -> type[Warning]:
     return found if isinstance(found, type) and issubclass(found, Warning) else UserWarning
 
 
+def optimiser_folder() -> Path:
+    """The folder of the optimiser's cached evaluations (the report's optimisation)."""
+    return cache_dir() / "optimise"
+
+
 def usage() -> tuple[int, int]:
-    """The number of entries and their total size [bytes]."""
-    files = [p for p in cache_dir().rglob("*.npy")] if cache_dir().is_dir() else []
+    """The number of entries (arrays and optimiser evaluations) and their size [bytes]."""
+    root = cache_dir()
+    files = [*root.rglob("*.npy"), *root.rglob("eval-*.json")] if root.is_dir() else []
     return len(files), sum(p.stat().st_size for p in files)
 
 
@@ -173,7 +194,7 @@ def clear() -> tuple[int, int]:
     for p in [*root.rglob("*.npy"), *root.rglob("*.json"), *root.rglob("*.tmp")]:
         size += p.stat().st_size
         p.unlink()
-        count += p.suffix == ".npy"  # an entry is its array (and its notes)
+        count += p.suffix == ".npy" or p.name.startswith("eval-")  # not the notes
     for folder in sorted((p for p in root.rglob("*") if p.is_dir()), reverse=True):
         if not any(folder.iterdir()):
             folder.rmdir()

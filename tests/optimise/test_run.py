@@ -137,6 +137,29 @@ def test_resume_after_interruption_replays_the_cache(design, tmp_path):
     same(again, whole)
 
 
+def test_the_cache_serves_every_problem_that_evaluates_the_same_designs(design, tmp_path):
+    # A report after the TX width was edited optimises that width again: its
+    # evaluations are of the same designs, so the cache answers them all.
+    edited = apply_parameters(design, {"tx.width": 0.05})
+    moved = apply_parameters(design, {"distance": 0.012})  # not a parameter: other designs
+    problems = [Problem(d, ["tx.width"], [(0.02, 0.08)], objective=analytic.counted_bowl)
+                for d in (design, edited, moved)]
+    point = problems[0].point([0.031])
+    keys = [p.key(point) for p in problems]
+    assert keys[0] == keys[1] != keys[2]
+    assert Problem(design, ["tx.width"], [(0.02, 0.08)], objective=analytic.bowl).key(
+        point) != keys[0]  # another objective
+    kwargs = {"seed": 3, "maxiter": 3, "popsize": 4, "progress": False,
+              "cache": tmp_path}
+    analytic.STATE.update(calls=0, interrupt_at=None)
+    first = optimise(problems[0], **kwargs)
+    again = optimise(problems[1], **kwargs)
+    assert again.n_computed == 0 and analytic.STATE["calls"] == first.n_computed > 10
+    same(again, first)
+    other = optimise(problems[2], **kwargs)
+    assert other.n_computed == first.n_computed
+
+
 def test_a_corrupt_cache_file_is_reported(bowl2, tmp_path):
     optimise(bowl2, seed=0, maxiter=1, popsize=2, progress=False, cache=tmp_path)
     path = sorted(tmp_path.glob("eval-*.json"))[0]

@@ -49,6 +49,7 @@ import os
 from collections.abc import Callable, Mapping
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from dataclasses import dataclass, field
+from functools import cached_property
 from pathlib import Path
 
 import numpy as np
@@ -237,19 +238,42 @@ class Problem:
         return out
 
     def digest(self) -> str:
-        """A SHA-256 (hex) of everything an evaluation depends on (not of the seed)."""
+        """A SHA-256 (hex) of the problem: its design, parameters, bounds and evaluation."""
         text = json.dumps({"design": design_digest(self.design), "names": self.names,
-                           "bounds": self.bounds, "objective": self.objective_name,
+                           "bounds": self.bounds, "integer": self.integer,
+                           "evaluation": self._evaluation_digest}, sort_keys=True)
+        return hashlib.sha256(text.encode("utf-8")).hexdigest()
+
+    @cached_property
+    def _evaluation_digest(self) -> str:
+        """A SHA-256 (hex) of how a design is evaluated.
+
+        The objective, its options, the constraints, the penalty and the code (wptskin's
+        version and the sha256 of its source).
+        """
+        from wptskin._cache import code_digest
+
+        text = json.dumps({"objective": self.objective_name,
                            "options": self.objective_options,
-                           "constraints": self.constraints, "integer": self.integer,
-                           "penalty": self.penalty, "wptskin": wptskin.__version__},
+                           "constraints": self.constraints, "penalty": self.penalty,
+                           "wptskin": wptskin.__version__, "code": code_digest()},
                           sort_keys=True)
         return hashlib.sha256(text.encode("utf-8")).hexdigest()
 
     def key(self, point: dict) -> str:
-        """The cache key of a rounded point (:meth:`point`) of this problem."""
-        text = json.dumps({"problem": self.digest(),
-                           "x": [repr(point[n]) for n in self.names]})
+        """The cache key of a rounded point (:meth:`point`): the design it evaluates, and how.
+
+        The key hashes the design with the point's parameters applied, not the problem's
+        own design, so two problems that evaluate the same design (their designs differing
+        only in the parameters, e.g. a report after the TX width was edited) share it. A
+        point whose parameters cannot be applied is keyed by the problem and the point.
+        """
+        try:
+            design = design_digest(apply_parameters(self.design, point))
+        except WptskinError:
+            design = json.dumps({"problem": self.digest(),
+                                 "x": [repr(point[n]) for n in self.names]})
+        text = json.dumps({"evaluation": self._evaluation_digest, "design": design})
         return hashlib.sha256(text.encode("utf-8")).hexdigest()
 
 
@@ -301,7 +325,7 @@ class Evaluation:
                    bool(data["feasible"]), str(data["error"]), float(data["cost"]))
 
 
-def evaluate(problem: Problem, x) -> Evaluation:
+def evaluate(problem: Problem, x, cache=None) -> Evaluation:
     """Evaluate the problem at one point (a pure function of the rounded point).
 
     Parameters
@@ -310,6 +334,9 @@ def evaluate(problem: Problem, x) -> Evaluation:
         The problem.
     x : mapping or sequence of float
         The parameter values [SI], by name or in the order of ``problem.names``.
+    cache : str or path-like, optional
+        A folder of cached evaluations (as for :func:`optimise`): the point is read from
+        it if it was evaluated before, else evaluated and kept there.
 
     Returns
     -------
@@ -329,6 +356,9 @@ def evaluate(problem: Problem, x) -> Evaluation:
     >>> evaluate(p, [-0.01]).error[:40]
     'the parameters tx.width = -0.01 m must g'
     """
+    if cache is not None:
+        with _Runner(problem, cache) as runner:
+            return runner.evaluate_many([x])[0]
     point = problem.point(x)
     function = problem.objective_function()
     options = dict(problem.objective_options)
@@ -369,14 +399,14 @@ def _read_cached(folder: Path, problem: Problem, key: str, point: dict) -> Evalu
     except (OSError, ValueError, KeyError, TypeError) as err:
         raise FileFormatError(f"the cached evaluation must be one written by optimise; got "
                               f"{err}.", path=path) from err
-    if data.get("problem") != problem.digest() or found.x != point:
-        raise FileFormatError("the cached evaluation must belong to this problem and point; "
-                              "it does not (remove the file).", path=path)
-    return found
+    if data.get("key") != key:
+        raise FileFormatError("the cached evaluation must be of the design and evaluation "
+                              "its name says; it is not (remove the file).", path=path)
+    return dataclasses.replace(found, x=dict(point))  # the same design, this problem's x
 
 
 def _write_cached(folder: Path, problem: Problem, key: str, evaluation: Evaluation) -> None:
-    text = json.dumps({"format": "wptskin-optimise-evaluation", "problem": problem.digest(),
+    text = json.dumps({"format": "wptskin-optimise-evaluation", "key": key,
                        "evaluation": evaluation.to_json()}, sort_keys=True)
     with atomic_path(_cache_path(folder, key)) as tmp:
         with open(tmp, "w", encoding="utf-8") as handle:

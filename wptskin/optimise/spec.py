@@ -182,7 +182,7 @@ def design_study(design: Design, workers=None, scheduler=None, cache=None,
     values = _design_values(design, problem.names)
     x0 = [min(max(values[n], lo), hi) for n, (lo, hi) in zip(problem.names, problem.bounds,
                                                             strict=True)]
-    own = evaluate(problem, x0)
+    own = evaluate(problem, x0, cache=cache)
     sens = sensitivity(problem, result, workers=workers, scheduler=scheduler, cache=cache)
     front = None
     if spec.pareto is not None:

@@ -392,7 +392,12 @@ def _optimisation(memo: _Memo) -> Section:
     if design.optimise is None:
         return Section("Optimisation", [TextItem("The design file has no [optimise] "
                                                  "table.")])
-    study = design_study(design, workers=memo.workers, progress=False)
+    from wptskin import _cache
+
+    # evaluations kept in the user cache: a later report of this design, or of one that
+    # differs only in the optimised parameters, replays them
+    folder = _cache.optimiser_folder() if _cache.enabled() else None
+    study = design_study(design, workers=memo.workers, cache=folder, progress=False)
     items = [FigureItem("The search", optimisation_figure(study),
                         "Every evaluation, the optimum and the design's own point."),
              PreItem(optimisation_text(study))]
