@@ -1,12 +1,12 @@
 """Calibration fits recover known perturbations from noisy synthetic measurements."""
 
 import dataclasses
-from pathlib import Path
 from types import SimpleNamespace
 
 import numpy as np
 import pytest
 
+from tests.conftest import ROOT
 from wptskin.calibrate import calibrated_design, distance_shifted, fit_calibration
 from wptskin.cli import main
 from wptskin.design import Calibration
@@ -16,14 +16,14 @@ from wptskin.iotools.export import with_vna_noise, write_touchstone
 from wptskin.link import Link
 from wptskin.ports import port_impedance
 
-KANADA = Path(__file__).parents[1] / "coil_designs" / "kanada2025.toml"
 F = np.linspace(5.5e6, 8.0e6, 101)
 NOISE = 1e-4
 
 
 @pytest.fixture(scope="module")
-def link():
-    return Link.from_design(read_design(KANADA))
+def link(kanada_link):
+    """The paper's design's link (the root conftest's ``kanada_link``)."""
+    return kanada_link
 
 
 def perturbed(link):
@@ -134,16 +134,16 @@ band = ["6 MHz", "7.5 MHz"]
 
 
 @pytest.fixture()
-def fitted_file(tmp_path, link):
+def fitted_file(tmp_path, link, kanada_path):
     truth_link, _ = perturbed(link)
     ports = ["drive", "unit 1"]
     write_touchstone(tmp_path / "bench.s2p", F, measured(truth_link, ports).z)
     path = tmp_path / "design.toml"
-    path.write_text(KANADA.read_text() + FIT_BLOCK)
+    path.write_text(kanada_path.read_text() + FIT_BLOCK)
     return path
 
 
-def test_design_file_asks_for_calibration(fitted_file):
+def test_design_file_asks_for_calibration(fitted_file, kanada):
     design = read_design(fitted_file)
     assert design.fit.measurement == str(fitted_file.parent / "bench.s2p")
     assert design.fit.band == (6e6, 7.5e6)
@@ -154,7 +154,7 @@ def test_design_file_asks_for_calibration(fitted_file):
                                                                          abs=0)
     notes = Link.from_design(calibrated).calibration_notes
     assert any("fitted to bench.s2p" in n and "k to the TX x 0.88" in n for n in notes)
-    assert calibrated_design(read_design(KANADA))[1] is None
+    assert calibrated_design(kanada)[1] is None
 
 
 def test_every_cli_output_says_it_is_calibrated(fitted_file, capsys):
@@ -184,15 +184,15 @@ def test_every_cli_output_says_it_is_calibrated(fitted_file, capsys):
     ('band = ["6 MHz", "7.5 MHz"]', 'band = ["7 MHz", "6 MHz"]', "low < high", "band ="),
     ('measurement = "bench.s2p"', 'measurement = 3', "must be a string", "measurement ="),
 ])
-def test_fit_request_errors_name_key_and_line(old, new, match, line_of):
-    text = KANADA.read_text() + FIT_BLOCK.replace(old, new)
+def test_fit_request_errors_name_key_and_line(old, new, match, line_of, kanada_path):
+    text = kanada_path.read_text() + FIT_BLOCK.replace(old, new)
     with pytest.raises(InputError, match=match) as info:
         parse_design(text, path="d.toml")
     lines = text.splitlines()
     assert lines[info.value.line - 1].startswith(line_of)
 
 
-def test_fit_finds_what_the_motors_do_as_the_eddy_solver_does():
+def test_fit_finds_what_the_motors_do_as_the_eddy_solver_does(root):
     # Independent method: the PEEC eddy-current solution for the motor boxes
     # (wptskin.environment.metal_effects) against a fit of the model *without* them to
     # the shipped synthetic measurement *with* them (noise 2e-4 on S). The fit's L and R
@@ -201,7 +201,6 @@ def test_fit_finds_what_the_motors_do_as_the_eddy_solver_does():
     from wptskin.environment import metal_effects
     from wptskin.iotools import read_touchstone
 
-    root = Path(__file__).parents[1]
     design = read_design(root / "coil_designs" / "kanada2025_metal.toml")
     effects = {e.name: e for e in metal_effects(design)}
     bare, motors = effects["no metal"], effects["motors"]
@@ -230,8 +229,9 @@ def test_fit_finds_what_the_motors_do_as_the_eddy_solver_does():
     assert max(fit.residual_after.values()) < 0.005
 
 
-@pytest.mark.parametrize("path", sorted((Path(__file__).parents[1] / "coil_designs").glob(
-    "*.toml")), ids=lambda p: p.name)
+# The shipped designs are listed at collection (one test each), so not the ``root`` fixture.
+@pytest.mark.parametrize("path", sorted((ROOT / "coil_designs").glob("*.toml")),
+                         ids=lambda p: p.name)
 def test_shipped_designs_read_and_calibrate(path):
     design, fit = calibrated_design(read_design(path))
     fitted = ("kanada2025_fitted.toml", "kanada2025_calibrated.toml")

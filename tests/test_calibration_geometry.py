@@ -7,7 +7,6 @@ would fail them.
 """
 
 import dataclasses
-from pathlib import Path
 from types import SimpleNamespace
 
 import numpy as np
@@ -25,9 +24,6 @@ from wptskin.link import Link
 from wptskin.ports import port_impedance
 from wptskin.units import format_quantity
 
-ROOT = Path(__file__).parents[1]
-KANADA = ROOT / "coil_designs" / "kanada2025.toml"
-CALIBRATED = ROOT / "coil_designs" / "kanada2025_calibrated.toml"
 F0 = 6.78e6
 # Brent's method stops within PITCH_XTOL (1 pm) of the root; the TX's dL/dpitch is about
 # 1.1e-4 H/m, so L is met to ~1e-16 H, 4e-11 relative: 1e-10 leaves a margin of two.
@@ -35,13 +31,14 @@ L_RTOL = 1e-10
 
 
 @pytest.fixture(scope="module")
-def kanada():
-    return read_design(KANADA)
+def calibrated_path(root):
+    """The shipped design whose TX pitch is fitted to its measured inductance."""
+    return root / "coil_designs" / "kanada2025_calibrated.toml"
 
 
 @pytest.fixture(scope="module")
-def calibrated():
-    return calibrated_design(read_design(CALIBRATED))
+def calibrated(calibrated_path):
+    return calibrated_design(read_design(calibrated_path))
 
 
 def c_bend(design):
@@ -332,8 +329,8 @@ FILE_CASES = [
 
 
 @pytest.mark.parametrize("old, new, match, line_of", FILE_CASES)
-def test_calibration_file_errors_name_key_and_line(old, new, match, line_of):
-    text = CALIBRATED.read_text()
+def test_calibration_file_errors_name_key_and_line(old, new, match, line_of, calibrated_path):
+    text = calibrated_path.read_text()
     assert text.count(old) == 1
     text = text.replace(old, new)
     with pytest.raises(InputError, match=match) as info:
@@ -341,9 +338,9 @@ def test_calibration_file_errors_name_key_and_line(old, new, match, line_of):
     assert text.splitlines()[info.value.line - 1].startswith(line_of)
 
 
-def test_layout_lateral_offset_in_a_file(kanada):
-    text = KANADA.read_text().replace('\ndistance = "1 cm"', '\ndistance = "1 cm"\n'
-                                      'lateral_offset = "3 mm"')
+def test_layout_lateral_offset_in_a_file(kanada, kanada_path):
+    text = kanada_path.read_text().replace('\ndistance = "1 cm"', '\ndistance = "1 cm"\n'
+                                           'lateral_offset = "3 mm"')
     design = parse_design(text, path="d.toml")
     assert design.lateral_offset == pytest.approx(3e-3, rel=1e-12)
     rx = design.coils()[1].points.mean(axis=0) - kanada.coils()[1].points.mean(axis=0)
@@ -356,46 +353,46 @@ def test_layout_lateral_offset_in_a_file(kanada):
 
 # ---- the command line ----
 
-def test_cli_calibrate_fits_the_geometry_to_the_measured_l(capsys):
+def test_cli_calibrate_fits_the_geometry_to_the_measured_l(capsys, calibrated_path, kanada_path):
     from wptskin.cli import main
 
-    assert main(["calibrate", str(CALIBRATED)]) == 0
+    assert main(["calibrate", str(calibrated_path)]) == 0
     out = capsys.readouterr().out
     assert "  tx.pitch: 7.03" in out and "the measured 2.5 µH" in out
     assert "model: L_TX 2.8742 uH" in out and "calibrated: L_TX 2.5000 uH" in out
     # without the fit, the file's 3 mm pitch meets 2.5 uH by a negative series L: warned
     with pytest.warns(WptskinWarning, match="which no lead has"):
-        assert main(["calibrate", str(CALIBRATED), "--fit", "none", "--json"]) == 0
+        assert main(["calibrate", str(calibrated_path), "--fit", "none", "--json"]) == 0
     import json
 
     data = json.loads(capsys.readouterr().out)
     assert "values" not in data and data["calibrated"]["inductance"] == pytest.approx(
         [2.5e-6, 2.1e-6], rel=1e-12)  # met by series L on the file's geometry
     assert data["model"]["inductance"][0] == pytest.approx(2.874e-6, rel=1e-3)
-    assert main(["calibrate", str(KANADA)]) == 1
+    assert main(["calibrate", str(kanada_path)]) == 1
     assert "`--fit` must name the geometry" in capsys.readouterr().err
-    assert main(["calibrate", str(CALIBRATED), "--fit", "rx.pitch"]) == 1
+    assert main(["calibrate", str(calibrated_path), "--fit", "rx.pitch"]) == 1
     assert "must lie within the L that 'rx.pitch' can give" in capsys.readouterr().err
 
 
-def test_cli_outputs_of_the_calibrated_design_say_so(capsys):
+def test_cli_outputs_of_the_calibrated_design_say_so(capsys, calibrated_path):
     from wptskin.cli import main
 
-    assert main(["inductance", str(CALIBRATED)]) == 0
+    assert main(["inductance", str(calibrated_path)]) == 0
     out = capsys.readouterr().out
     assert out.startswith("CALIBRATED: the model is fitted to its measured L as the design "
                           "file asks:\n  tx.pitch: 7.03")
     assert "calibrated: TX: tx.pitch fitted 7.03" in out
 
 
-def test_cli_calibrate_fits_geometry_to_a_file(tmp_path, kanada, capsys):
+def test_cli_calibrate_fits_geometry_to_a_file(tmp_path, kanada, capsys, kanada_path):
     from wptskin.cli import main
     from wptskin.iotools.export import write_touchstone
 
     real = Link.from_design(with_geometry(kanada, {"tx.pitch": 4e-3}))
     ports = ["tx", "unit 1"]
     write_touchstone(tmp_path / "bench.s2p", FREQ, _measured(real, ports).z)
-    assert main(["calibrate", str(KANADA), str(tmp_path / "bench.s2p"), "--ports", *ports,
+    assert main(["calibrate", str(kanada_path), str(tmp_path / "bench.s2p"), "--ports", *ports,
                  "--fit", "tx.pitch,extra_resistance", "--json"]) == 0
     import json
 

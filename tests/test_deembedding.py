@@ -12,7 +12,6 @@ from __future__ import annotations
 
 import math
 import warnings
-from pathlib import Path
 from types import SimpleNamespace
 
 import numpy as np
@@ -29,8 +28,6 @@ from wptskin.extract import (
     zero_crossings,
 )
 from wptskin.iotools import read_touchstone
-
-REAL = Path(__file__).parents[1] / "measurements" / "wpt-tools_sample.s2p"
 
 # Two coils tuned far from 6.78 MHz, one below it and one above: the detection must
 # search the whole measured band (1-15 MHz), not only the design frequency's.
@@ -59,9 +56,9 @@ def _one(z):
 
 
 @pytest.fixture(scope="module")
-def real():
+def real(root):
     with pytest.warns(WptskinWarning):  # the file is slightly non-passive, non-reciprocal
-        return read_touchstone(REAL)
+        return read_touchstone(root / "measurements" / "wpt-tools_sample.s2p")
 
 
 # ---------------------------------------------------------------- synthetic

@@ -1,5 +1,4 @@
 import json
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -9,8 +8,6 @@ from wptskin.environment import metal_effects
 from wptskin.errors import InputError
 from wptskin.iotools import read_design
 
-HERE = Path(__file__).parents[1] / "coil_designs"
-BASE = (HERE / "kanada2025.toml").read_text().split("\n# ---- metal")[0]
 MOTORS = '''
 [[metal]]
 name = "motors"
@@ -23,9 +20,15 @@ cells = 4
 
 
 @pytest.fixture(scope="module")
-def motors(tmp_path_factory):
+def base(kanada_path):
+    """The paper's design file without its metal."""
+    return kanada_path.read_text().split("\n# ---- metal")[0]
+
+
+@pytest.fixture(scope="module")
+def motors(tmp_path_factory, base):
     path = tmp_path_factory.mktemp("m") / "motors.toml"
-    path.write_text(BASE + MOTORS)
+    path.write_text(base + MOTORS)
     return read_design(path)
 
 
@@ -52,15 +55,15 @@ def test_motors_detune_the_rx_and_cost_a_little(motors):
     assert boxes.fixed_efficiency <= boxes.max_efficiency + 1e-12
 
 
-def test_metal_cli(tmp_path, capsys):
+def test_metal_cli(tmp_path, capsys, base):
     path = tmp_path / "m.toml"
-    path.write_text(BASE + MOTORS)
+    path.write_text(base + MOTORS)
     assert main(["metal", str(path), "--json"]) == 0
     data = json.loads(capsys.readouterr().out)
     assert [c["name"] for c in data["coils"]] == ["no metal", "motors"]
     assert data["coils"][1]["efficiency_drop"] > 0
     bare = tmp_path / "bare.toml"
-    bare.write_text(BASE)
+    bare.write_text(base)
     assert main(["metal", str(bare)]) == 1
     assert "must have [[metal]] objects" in capsys.readouterr().err
 
@@ -72,14 +75,14 @@ def test_metal_cli(tmp_path, capsys):
     ("under_units = true", "under_units = false",
      r"`metal\[0\].position` must be given unless `under_units`"),
 ])
-def test_bad_metal_tables(tmp_path, old, new, message):
+def test_bad_metal_tables(tmp_path, old, new, message, base):
     path = tmp_path / "bad.toml"
-    path.write_text((BASE + MOTORS).replace(old, new))
+    path.write_text((base + MOTORS).replace(old, new))
     with pytest.raises(InputError, match=message):
         read_design(path)
 
 
-def test_width_and_pipe_studies(tmp_path):
+def test_width_and_pipe_studies(tmp_path, base):
     from wptskin.environment import pipe_study, width_study
 
     pipe = '''
@@ -94,7 +97,7 @@ height = "2 cm"
 cells = 6
 '''
     path = tmp_path / "p.toml"
-    path.write_text(BASE + MOTORS.replace("cells = 4", "cells = 3") + pipe)
+    path.write_text(base + MOTORS.replace("cells = 4", "cells = 3") + pipe)
     design = read_design(path)
     study = width_study(design, widths=(0.03, 0.05))
     assert str(study.measure) == "pair_direct (matched)" and study.metal == ("motors",)
@@ -107,14 +110,13 @@ cells = 6
     assert drops[0][2] > drops[1][2] > 0
 
 
-def test_ferrite_sheet_recovers_most_of_what_a_metal_plane_costs():
+def test_ferrite_sheet_recovers_most_of_what_a_metal_plane_costs(kanada):
     from wptskin.environment import ferrite_study
     from wptskin.errors import WptskinWarning
 
-    design = read_design(HERE / "kanada2025.toml")
     # The stacked TX's step between its turns is not parallel to the surface: warned.
     with pytest.warns(WptskinWarning, match="not parallel to the surface"):
-        (_, free), (_, metal), (_, sheet) = ferrite_study(design, 0.02,
+        (_, free), (_, metal), (_, sheet) = ferrite_study(kanada, 0.02,
                                                           ferrite=((0.001, 0.01, 100.0),))
     # Stainless 2 cm above the TX costs about 10 points; 1 mm of mu_r = 100 ferrite on
     # it gives them back (its flux guidance even adds a little).

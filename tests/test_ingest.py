@@ -22,14 +22,22 @@ from wptskin.ingest import (
 )
 from wptskin.iotools.export import write_touchstone
 
-ROOT = Path(__file__).parents[1]
-SHIPPED = sorted((ROOT / "measurements" / "synthetic").glob("*.s2p"))
-REAL = ROOT / "measurements" / "wpt-tools_sample.s2p"
+
+@pytest.fixture(scope="module")
+def synthetic(root):
+    """The shipped synthetic measurements' Touchstone files, sorted."""
+    return sorted((root / "measurements" / "synthetic").glob("*.s2p"))
 
 
 @pytest.fixture(scope="module")
-def rows():
-    return summary_rows(ingest(SHIPPED))
+def real(root):
+    """The shipped real measurement (the wpt-tools sample pair)."""
+    return root / "measurements" / "wpt-tools_sample.s2p"
+
+
+@pytest.fixture(scope="module")
+def rows(synthetic):
+    return summary_rows(ingest(synthetic))
 
 
 def by_name(rows, name):
@@ -70,8 +78,8 @@ def test_experiment_groups(rows):
     assert none - pipe > 0.05
 
 
-def test_untagged_file_and_no_groups():
-    (item,) = ingest([REAL])
+def test_untagged_file_and_no_groups(real):
+    (item,) = ingest([real])
     (row,) = summary_rows([item])
     assert item.sidecar.path is None and math.isnan(row["distance"])
     assert row["posture"] is None and not row["synthetic"]
@@ -92,7 +100,7 @@ def test_untagged_file_and_no_groups():
     assert sum(s["masked"] for s in spectra) == int(np.count_nonzero(item.result.masked))
 
 
-def test_bad_batches(tmp_path):
+def test_bad_batches(tmp_path, synthetic):
     with pytest.raises(InputError, match="at least one Touchstone file"):
         ingest([])
     f = np.array([6e6, 7e6])
@@ -101,15 +109,15 @@ def test_bad_batches(tmp_path):
     with pytest.raises(InputError, match="one- or two-port measurement; got 3"):
         ingest([three])
     copy = tmp_path / "pair.s2p"
-    shutil.copy(SHIPPED[0], copy)
+    shutil.copy(synthetic[0], copy)
     (tmp_path / "pair.toml").write_text('[measurement]\nports = ["tx"]\n')
     with pytest.raises(InputError, match="must name the file's 2 port") as info:
         ingest([copy])
     assert info.value.path == str(tmp_path / "pair.toml")
 
 
-def test_cli_writes_tidy_tables_and_figures(tmp_path, capsys):
-    files = [str(p) for p in SHIPPED if "distance" in p.name or "object_none" in p.name]
+def test_cli_writes_tidy_tables_and_figures(tmp_path, capsys, synthetic):
+    files = [str(p) for p in synthetic if "distance" in p.name or "object_none" in p.name]
     assert main(["ingest", *files, "-o", str(tmp_path)]) == 0
     out = capsys.readouterr().out
     assert "efficiency against the TX-RX distance (SYNTHETIC DATA)" in out
@@ -127,16 +135,14 @@ def test_cli_writes_tidy_tables_and_figures(tmp_path, capsys):
         assert sum(1 for _ in handle) == 1 + 101 * len(files)
 
 
-def test_coil_ports_give_the_coils_l_k_and_q(tmp_path):
+def test_coil_ports_give_the_coils_l_k_and_q(tmp_path, kanada, kanada_link):
     # A TX/RX measurement with the series capacitors inside the terminals: the fitted
     # capacitance comes out of L and Q, leaving the coils' own values (model: exact).
-    from wptskin.iotools import read_design
     from wptskin.iotools.sidecar import Sidecar, write_sidecar
-    from wptskin.link import Link, coil_parameters
+    from wptskin.link import coil_parameters
     from wptskin.ports import port_impedance
 
-    design = read_design(ROOT / "coil_designs" / "kanada2025.toml")
-    link = Link.from_design(design)
+    design, link = kanada, kanada_link
     f = np.linspace(5.5e6, 8e6, 101)
     write_touchstone(tmp_path / "pair.s2p", f, port_impedance(link, f, ["tx", "unit 1"]))
     write_sidecar(tmp_path / "pair.toml", Sidecar(ports=("tx", "unit 1")))
@@ -154,19 +160,19 @@ def test_coil_ports_give_the_coils_l_k_and_q(tmp_path):
 # ---------------------------------------------------------------- capacitors per port
 
 
-def _real_copy(tmp_path, sidecar=None):
+def _real_copy(real, tmp_path, sidecar=None):
     copy = tmp_path / "pair.s2p"
-    shutil.copy(REAL, copy)
+    shutil.copy(real, copy)
     if sidecar is not None:
         (tmp_path / "pair.toml").write_text(sidecar)
     return copy
 
 
-def test_settings_per_port_from_the_sidecar_and_the_argument(tmp_path):
-    (base,) = summary_rows(ingest([REAL]))
+def test_settings_per_port_from_the_sidecar_and_the_argument(tmp_path, real):
+    (base,) = summary_rows(ingest([real]))
     w = 2 * math.pi * 6.78e6
     # a given value: L1 moves by exactly 1 / (omega^2 C) at the design point's fit
-    path = _real_copy(tmp_path, '[measurement]\nseries_capacitance = ["948 pF", "auto"]\n')
+    path = _real_copy(real, tmp_path, '[measurement]\nseries_capacitance = ["948 pF", "auto"]\n')
     (item,) = ingest([path])
     (row,) = summary_rows([item])
     assert row["c1"] == pytest.approx(948e-12, rel=1e-15, abs=0)
@@ -188,9 +194,9 @@ def test_settings_per_port_from_the_sidecar_and_the_argument(tmp_path):
     assert row["efficiency"] == base["efficiency"]
 
 
-def test_capacitors_false_keeps_the_effective_l(tmp_path):
+def test_capacitors_false_keeps_the_effective_l(tmp_path, real):
     # an old sidecar: capacitors = false (the terminals exclude the tuning capacitors)
-    path = _real_copy(tmp_path, "[measurement]\ncapacitors = false\n")
+    path = _real_copy(real, tmp_path, "[measurement]\ncapacitors = false\n")
     (row,) = summary_rows(ingest([path]))
     assert math.isnan(row["c2"]) and row["l2"] < 0
     assert row["l2_note"] == "effective L = Im Z / omega (no capacitor fitted)"
@@ -217,8 +223,8 @@ def test_bad_capacitor_settings(value, match):
         capacitor_settings(value)
 
 
-def test_settings_must_match_the_ports(tmp_path):
-    path = _real_copy(tmp_path)
+def test_settings_must_match_the_ports(tmp_path, real):
+    path = _real_copy(real, tmp_path)
     with pytest.raises(InputError, match=r"`capacitance` must give one setting or one per "
                        r"port of the file's 2 port\(s\); got 3") as info:
         ingest([path], capacitance="fit,none,auto")
@@ -231,10 +237,10 @@ def test_settings_must_match_the_ports(tmp_path):
     assert info.value.path == str(tmp_path / "pair.toml")
 
 
-def test_cli_states_what_each_l_is(tmp_path, capsys):
+def test_cli_states_what_each_l_is(tmp_path, capsys, real):
     import json
 
-    assert main(["ingest", str(REAL), "-o", str(tmp_path), "--capacitance",
+    assert main(["ingest", str(real), "-o", str(tmp_path), "--capacitance",
                  "948pF,auto"]) == 0
     out = capsys.readouterr().out
     header, _, line = out.splitlines()[2:5]
@@ -247,12 +253,12 @@ def test_cli_states_what_each_l_is(tmp_path, capsys):
     assert float(table["c1_F"]) == pytest.approx(948e-12, rel=1e-15, abs=0)
     assert table["l1_note"] == "coil L, series C of 948 pF (given) taken out"
     assert table["l2_note"] == "coil L, series C of 91.45 pF fitted out"
-    assert main(["ingest", str(REAL), "-o", str(tmp_path / "j"), "--json"]) == 0
+    assert main(["ingest", str(real), "-o", str(tmp_path / "j"), "--json"]) == 0
     (row,) = json.loads(capsys.readouterr().out)["files"]
     assert row["c1"] is None or math.isnan(row["c1"])
     assert row["l1_note"] == "effective L = Im Z / omega (no capacitor fitted)"
     assert row["c2"] == pytest.approx(91.45e-12, rel=1e-3, abs=0)
     with pytest.raises(SystemExit) as info:
-        main(["ingest", str(REAL), "-o", str(tmp_path), "--capacitance", "fitt"])
+        main(["ingest", str(real), "-o", str(tmp_path), "--capacitance", "fitt"])
     assert info.value.code == 2
     assert "`--capacitance` must be 'auto', 'fit', 'none'" in capsys.readouterr().err

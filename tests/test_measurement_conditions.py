@@ -10,7 +10,6 @@ points; where the model cannot represent a condition, a note says so.
 import dataclasses
 import re
 import shutil
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -24,9 +23,6 @@ from wptskin.report.document import PreItem
 from wptskin.report.measurement_section import measurement_section
 from wptskin.synthetic import conditions_link, describe_conditions
 
-ROOT = Path(__file__).parents[1]
-SYNTHETIC = ROOT / "measurements" / "synthetic"
-
 
 @pytest.fixture(scope="module")
 def design(kanada):
@@ -38,8 +34,14 @@ def own(kanada_link):
     return kanada_link
 
 
-def efficiencies(design, name, link=None):
-    setup = measurement_setup(design, SYNTHETIC / name)
+@pytest.fixture(scope="module")
+def synthetic(root):
+    """The shipped synthetic measurements."""
+    return root / "measurements" / "synthetic"
+
+
+def efficiencies(design, path, link=None):
+    setup = measurement_setup(design, path)
     model, what, notes = measurement_model(design, setup, link=link)
     f = setup.measurement.frequency
     z = {"conditions": port_impedance(model, f, setup.ports, setup.capacitors)}
@@ -48,8 +50,8 @@ def efficiencies(design, name, link=None):
     return efficiency_at_design(setup, z, design.frequency), what, notes
 
 
-def test_the_motors_file_against_the_model_with_the_motors(design, own):
-    eta, what, notes = efficiencies(design, "distance_1.0cm_units.s2p", own)
+def test_the_motors_file_against_the_model_with_the_motors(design, own, synthetic):
+    eta, what, notes = efficiencies(design, synthetic / "distance_1.0cm_units.s2p", own)
     measured, error = eta["measured"]
     assert what == "model at 1.0 cm, straight, with the joint units' metal (motors)"
     assert notes == ()
@@ -62,8 +64,8 @@ def test_the_motors_file_against_the_model_with_the_motors(design, own):
     ("bending_C_3cm.s2p", "model at 1.0 cm, C bend of radius 3.0 cm, free space"),
     ("object_metal_pipe.s2p", "model at 1.0 cm, straight, with the design's metal 'pipe'"),
 ])
-def test_each_condition_is_modelled(design, name, expected):
-    eta, what, notes = efficiencies(design, name)
+def test_each_condition_is_modelled(design, name, expected, synthetic):
+    eta, what, notes = efficiencies(design, synthetic / name)
     measured, error = eta["measured"]
     assert what == expected
     assert notes == ()
@@ -133,9 +135,9 @@ def test_a_design_without_motors_cannot_hold_joint_units(design):
 
 
 def test_a_file_without_a_sidecar_is_compared_with_the_design_as_written(design, own,
-                                                                         tmp_path):
+                                                                         tmp_path, synthetic):
     path = tmp_path / "bare.s2p"
-    shutil.copy(SYNTHETIC / "distance_1.0cm.s2p", path)
+    shutil.copy(synthetic / "distance_1.0cm.s2p", path)
     setup = measurement_setup(design, path)
     model, what, notes = measurement_model(design, setup, link=own)
     assert model is own

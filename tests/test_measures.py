@@ -9,7 +9,6 @@ start may beat it.
 """
 
 import dataclasses
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -18,8 +17,6 @@ from scipy.optimize import minimize
 from wptskin.errors import InputError
 from wptskin.link import Link, link_summary
 from wptskin.measures import MEASURES, Measure, default_measure, efficiency
-
-ROOT = Path(__file__).parents[1]
 
 
 @pytest.fixture(scope="module")

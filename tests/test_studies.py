@@ -2,7 +2,6 @@
 
 import dataclasses
 import math
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -12,15 +11,6 @@ from wptskin.errors import InputError
 from wptskin.iotools import parse_design, read_design
 from wptskin.posture import s_shape
 from wptskin.specs import StudyOptions
-
-ROOT = Path(__file__).parents[1]
-KANADA = ROOT / "coil_designs" / "kanada2025.toml"
-SHORT = ROOT / "coil_designs" / "examples" / "short_three_turn.toml"
-
-
-@pytest.fixture(scope="module")
-def kanada():
-    return read_design(KANADA)
 
 
 @pytest.fixture(scope="module")
@@ -60,8 +50,9 @@ def test_bending_radii_fit_the_body(derived, length, rx):
         s_shape(length, r, centre=length / 2)
 
 
-def test_the_new_users_design_gets_its_own_ranges():
-    design = read_design(SHORT)  # a 30 x 3 cm TX on a 35 cm body, two 3 cm RX
+def test_the_new_users_design_gets_its_own_ranges(examples):
+    # a 30 x 3 cm TX on a 35 cm body, two 3 cm RX
+    design = read_design(examples / "short_three_turn.toml")
     assert studies.width_values(design) == tuple(np.round(np.linspace(0.015, 0.06, 7), 4))
     assert studies.bending_values(design)[-1] == 0.052  # floor(0.95 * 35 / 2 pi) cm
     assert studies.distance_values(design)[1] == design.tx_rx_distance
@@ -117,8 +108,8 @@ draws = 10
 '''
 
 
-def test_studies_in_a_design_file():
-    design = parse_design(KANADA.read_text().split("\n[studies.width]")[0] + STUDIES)
+def test_studies_in_a_design_file(kanada_path):
+    design = parse_design(kanada_path.read_text().split("\n[studies.width]")[0] + STUDIES)
     assert studies.width_values(design) == (0.03, 0.05)
     assert not design.study("bending").enabled and design.study("gait").enabled
     assert design.study("fitting").setting("draws", 1000) == 10
@@ -137,8 +128,8 @@ def test_studies_in_a_design_file():
     ('[studies.bending]\nenabled = "no"', r"`studies.bending.enabled` must be true or "
                                           "false"),
 ])
-def test_bad_studies_are_located(text, message):
-    base = KANADA.read_text().split("\n[studies.width]")[0]
+def test_bad_studies_are_located(text, message, kanada_path):
+    base = kanada_path.read_text().split("\n[studies.width]")[0]
     with pytest.raises(InputError, match=message) as info:
         parse_design(base + "\n" + text + "\n", path="d.toml")
     assert info.value.line is not None and info.value.line > base.count("\n")
@@ -154,9 +145,9 @@ inductance = "1.9 uH"
 '''
 
 
-def test_a_reference_in_a_design_file_and_its_checks():
-    base = KANADA.read_text().split("\n[reference]")[0]
-    rest = KANADA.read_text().split("\n[studies.width]")[1]
+def test_a_reference_in_a_design_file_and_its_checks(kanada_path):
+    base = kanada_path.read_text().split("\n[reference]")[0]
+    rest = kanada_path.read_text().split("\n[studies.width]")[1]
     design = parse_design(base + REFERENCE + "\n[studies.width]" + rest)
     ref = design.reference
     assert ref.source == "bench, 2026-05-01" and ref.efficiency == 0.42

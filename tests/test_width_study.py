@@ -8,7 +8,6 @@ to the TX falls as the TX widens), an artifact of the model, not of the coils.
 
 import dataclasses
 import json
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -17,17 +16,16 @@ from wptskin.cli import main
 from wptskin.em import inductance_matrix
 from wptskin.environment import loop_for_width, width_study
 from wptskin.errors import InputError
-from wptskin.iotools import read_design
 from wptskin.link import Link
 from wptskin.measures import efficiency
 
-ROOT = Path(__file__).parents[1]
 WIDTHS = (0.02, 0.03, 0.04, 0.05, 0.06, 0.07, 0.08)  # the paper's Fig. 3c
 
 
 @pytest.fixture(scope="module")
-def design():
-    return read_design(ROOT / "coil_designs" / "kanada2025.toml")
+def design(kanada):
+    """The paper's design (the root conftest's ``kanada``)."""
+    return kanada
 
 
 @pytest.fixture(scope="module")
@@ -88,8 +86,8 @@ def test_bad_requests_are_clear_errors(design):
         loop_for_width(design, 0.0105)
 
 
-def test_the_command_prints_the_measure_and_rows(capsys):
-    path = ROOT / "coil_designs" / "kanada2025_metal.toml"
+def test_the_command_prints_the_measure_and_rows(capsys, root):
+    path = root / "coil_designs" / "kanada2025_metal.toml"
     assert main(["metal", str(path), "--study", "width", "--json"]) == 0
     data = json.loads(capsys.readouterr().out)
     assert data["measure"] == "pair_direct" and data["unit"] == "unit 1"
