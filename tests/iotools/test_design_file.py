@@ -1,7 +1,6 @@
 import hashlib
 import io
 import re
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -9,14 +8,21 @@ import pytest
 from wptskin.errors import FileFormatError, InputError, UnitError
 from wptskin.iotools import parse_design, read_design
 
-KANADA = Path(__file__).parents[2] / "coil_designs" / "kanada2025.toml"
-TEXT = KANADA.read_text(encoding="utf-8")
-# The shipped design without its [tuning] table, for tests that add their own.
-UNTUNED = re.sub(r"\[tuning\].*?(?=\n# Paper: three joint units)", "", TEXT, flags=re.S)
+
+@pytest.fixture(scope="module")
+def kanada_text(kanada_path):
+    """The paper's design file's text."""
+    return kanada_path.read_text(encoding="utf-8")
 
 
-def test_reads_the_shipped_design():
-    d = read_design(KANADA)
+@pytest.fixture(scope="module")
+def untuned(kanada_text):
+    """The shipped design without its [tuning] table, for tests that add their own."""
+    return re.sub(r"\[tuning\].*?(?=\n# Paper: three joint units)", "", kanada_text, flags=re.S)
+
+
+def test_reads_the_shipped_design(kanada_path):
+    d = read_design(kanada_path)  # the read itself is under test, not the shared fixture
     assert d.name == "kanada2025" and d.frequency == pytest.approx(6.78e6)
     assert d.body_length == pytest.approx(0.60)
     tx, rx = d.tx, d.rx
@@ -29,13 +35,13 @@ def test_reads_the_shipped_design():
     assert [u.name for u in d.units] == ["unit 1", "unit 2", "fixed unit"]
     assert [u.position for u in d.units] == pytest.approx([0.20, 0.40, 0.55])
     assert d.tx_rx_distance == pytest.approx(0.01)
-    assert d.sha256 == hashlib.sha256(KANADA.read_bytes()).hexdigest()
-    assert d.source == str(KANADA)
+    assert d.sha256 == hashlib.sha256(kanada_path.read_bytes()).hexdigest()
+    assert d.source == str(kanada_path)
 
 
-def test_coils_are_placed_on_the_straight_body():
-    tx, *rxs, loop = read_design(KANADA).coils()
-    assert read_design(KANADA).roles == ("tx", "rx", "rx", "rx", "drive")
+def test_coils_are_placed_on_the_straight_body(kanada):
+    tx, *rxs, loop = kanada.coils()
+    assert kanada.roles == ("tx", "rx", "rx", "rx", "drive")
     # The drive loop: 3 x 3 cm, centred 5 cm from the head, 5 mm above the TX.
     np.testing.assert_allclose(np.ptp(loop.points[:, :2], axis=0), [0.03, 0.03])
     np.testing.assert_allclose(loop.points[:, 2], 0.005)
@@ -56,9 +62,9 @@ def test_reading_leaves_the_file_untouched(tmp_path, edited_design):
     assert (path.read_bytes(), path.stat().st_mtime_ns) == before
 
 
-def test_reads_from_a_binary_stream_and_from_text():
-    assert read_design(io.BytesIO(TEXT.encode())).name == "kanada2025"
-    assert parse_design(TEXT).sha256 == hashlib.sha256(TEXT.encode()).hexdigest()
+def test_reads_from_a_binary_stream_and_from_text(kanada_text):
+    assert read_design(io.BytesIO(kanada_text.encode())).name == "kanada2025"
+    assert parse_design(kanada_text).sha256 == hashlib.sha256(kanada_text.encode()).hexdigest()
 
 
 def test_gap_is_surface_to_surface(tmp_path, edited_design):
@@ -140,12 +146,12 @@ def test_toml_syntax_error_is_a_file_format_error(tmp_path, edited_design, line_
     assert info.value.line == line_of(text, "turns = = 2")
 
 
-def test_not_utf8(tmp_path, line_of):
+def test_not_utf8(tmp_path, line_of, kanada_text):
     path = tmp_path / "latin1.toml"
-    path.write_bytes(TEXT.replace("Kanada", "K\u00e4nada").encode("latin-1"))
+    path.write_bytes(kanada_text.replace("Kanada", "K\u00e4nada").encode("latin-1"))
     with pytest.raises(FileFormatError, match="must be UTF-8 text.*byte 0xe4") as info:
         read_design(path)
-    assert info.value.line == line_of(TEXT, "Kanada")
+    assert info.value.line == line_of(kanada_text, "Kanada")
 
 
 def test_missing_file(tmp_path):
@@ -159,9 +165,9 @@ def test_a_directory_is_not_a_design_file(tmp_path):
         read_design(tmp_path)
 
 
-def test_units_must_be_tables(tmp_path, edited_design):
-    text = TEXT[: TEXT.index("[[units]]")].replace("schema_version = 1",
-                                                   'schema_version = 1\nunits = "three"')
+def test_units_must_be_tables(tmp_path, edited_design, kanada_text):
+    text = kanada_text[: kanada_text.index("[[units]]")].replace(
+        "schema_version = 1", 'schema_version = 1\nunits = "three"')
     path, _ = edited_design(text=text)
     with pytest.raises(InputError, match=r"`units` must be one or more \[\[units\]\] tables"):
         read_design(path)
@@ -192,8 +198,8 @@ extra_resistance = "0.2 ohm"
 '''
 
 
-def test_optional_tuning_load_and_calibration(tmp_path, edited_design):
-    path, _ = edited_design(text=UNTUNED + OPTIONAL)
+def test_optional_tuning_load_and_calibration(tmp_path, edited_design, kanada, untuned):
+    path, _ = edited_design(text=untuned + OPTIONAL)
     d = read_design(path)
     assert (d.tuning.tx, d.tuning.rx) == ("series", "parallel")
     assert d.tuning.tx_capacitance is None and d.tuning.frequency is None
@@ -203,8 +209,8 @@ def test_optional_tuning_load_and_calibration(tmp_path, edited_design):
     assert d.calibration["tx"].inductance == pytest.approx(2.5e-6, rel=1e-12, abs=0)
     assert d.calibration["tx"].resistance == pytest.approx(1.5)
     assert d.calibration["rx"].inductance is None and d.calibration["rx"].active
-    assert read_design(KANADA).tuning.rx == "series" and read_design(KANADA).calibration == {}
-    assert read_design(KANADA).load_resistance is None
+    assert kanada.tuning.rx == "series" and kanada.calibration == {}
+    assert kanada.load_resistance is None
 
 
 @pytest.mark.parametrize("old, new, error, message, fragment", [
@@ -219,8 +225,9 @@ def test_optional_tuning_load_and_calibration(tmp_path, edited_design):
     ('extra_resistance = "0.2 ohm"', 'extra = "0.2 ohm"', InputError,
      r"`calibration.rx.extra` is not a known key.*Did you mean `extra_resistance`", "extra ="),
 ])
-def test_bad_optional_tables(tmp_path, old, new, error, message, fragment, edited_design, line_of):
-    path, text = edited_design((old, new), text=UNTUNED + OPTIONAL)
+def test_bad_optional_tables(tmp_path, old, new, error, message, fragment, edited_design, line_of,
+                             untuned):
+    path, text = edited_design((old, new), text=untuned + OPTIONAL)
     with pytest.raises(error, match=message) as info:
         read_design(path)
     assert info.value.line == line_of(text, fragment)

@@ -1,43 +1,40 @@
 """The design's proximity-effect model: design.proximity in files, Design, and the link."""
 
 import dataclasses
-from pathlib import Path
 
 import numpy as np
 import pytest
 
 from wptskin.em import ac_resistance
 from wptskin.errors import InputError
-from wptskin.iotools import parse_design, read_design
+from wptskin.iotools import parse_design
 from wptskin.link import Link, coil_parameters
 
-KANADA = Path(__file__).parents[2] / "coil_designs" / "kanada2025.toml"
-TEXT = KANADA.read_text(encoding="utf-8")
 FREQUENCY = 'frequency = "6.78 MHz"'
 
 
-def test_default_is_exact_and_the_link_uses_the_chosen_model():
+def test_default_is_exact_and_the_link_uses_the_chosen_model(kanada, kanada_link):
     # The link's R of every coil is ac_resistance with the design's model, to rounding
     # (the same call; rtol 1e-14); "none" is the skin effect the coil table shows beside it.
-    design = read_design(KANADA)
-    assert design.proximity == "exact"
+    assert kanada.proximity == "exact"
     for model in ("exact", "ferreira", "none"):
-        d = dataclasses.replace(design, proximity=model)
+        d = dataclasses.replace(kanada, proximity=model)
         link = Link.from_design(d)
         r = link.resistance(d.frequency)[0]
         expected = [ac_resistance(c, d.frequency, model) for c in link.coils]
         np.testing.assert_allclose(r, expected, rtol=1e-14)
-    params = coil_parameters(design)
+    params = coil_parameters(kanada)
     np.testing.assert_allclose(params.skin_resistance,
-                               [ac_resistance(c, design.frequency, "none")
-                                for c in Link.from_design(design).coils], rtol=1e-14)
+                               [ac_resistance(c, kanada.frequency, "none")
+                                for c in kanada_link.coils], rtol=1e-14)
     assert np.all(params.resistance > params.skin_resistance)
 
 
-def test_design_file_key():
-    text = TEXT.replace(FREQUENCY, FREQUENCY + '\nproximity = "ferreira"', 1)
+def test_design_file_key(kanada_path):
+    original = kanada_path.read_text(encoding="utf-8")
+    text = original.replace(FREQUENCY, FREQUENCY + '\nproximity = "ferreira"', 1)
     assert parse_design(text).proximity == "ferreira"
-    bad = TEXT.replace(FREQUENCY, FREQUENCY + '\nproximity = "Ferreira"', 1)
+    bad = original.replace(FREQUENCY, FREQUENCY + '\nproximity = "Ferreira"', 1)
     with pytest.raises(InputError, match=r"`design.proximity` must be one of 'exact', "
                                          r"'ferreira', 'none'; got 'Ferreira'") as info:
         parse_design(bad, "bad.toml")
@@ -45,11 +42,10 @@ def test_design_file_key():
     assert info.value.line == line
 
 
-def test_design_rejects_an_unknown_model():
-    design = read_design(KANADA)
+def test_design_rejects_an_unknown_model(kanada):
     with pytest.raises(InputError, match=r"`proximity` must be one of 'exact', 'ferreira', "
                                          r"'none'; got True"):
-        dataclasses.replace(design, proximity=True)
+        dataclasses.replace(kanada, proximity=True)
 
 
 def test_the_design_layer_repeats_the_models_of_em():

@@ -1,11 +1,8 @@
-from pathlib import Path
-
 import pytest
 
 from wptskin.errors import InputError
 from wptskin.iotools import parse_design
 
-KANADA = Path(__file__).parents[2] / "coil_designs" / "kanada2025.toml"
 TABLE = """
 [optimise]
 objective = "link_efficiency"
@@ -20,12 +17,18 @@ ism_band = true
 """
 
 
-def parse(text):
-    base = KANADA.read_text().split("\n# ---- optimisation")[0]
-    return parse_design(base + text, path="d.toml")
+@pytest.fixture(scope="module")
+def parse(kanada_path):
+    """``parse(text)``: the paper's design without its [optimise] table, plus ``text``."""
+    base = kanada_path.read_text().split("\n# ---- optimisation")[0]
+
+    def read(text):
+        return parse_design(base + text, path="d.toml")
+
+    return read
 
 
-def test_table_is_kept_as_written():
+def test_table_is_kept_as_written(parse):
     spec = parse(TABLE).optimise
     assert spec.objective == "link_efficiency" and spec.method == "local" and spec.seed == 3
     assert spec.parameters == {"tx.width": ("2 cm", "8 cm"), "tx.turns": (1, 4)}
@@ -42,7 +45,7 @@ def test_table_is_kept_as_written():
     ('objective = "link_efficiency"\n', '', r"`optimise` must have the key `objective`"),
     ('max_mass = "50 g"', 'max_mass = [1]', r"`optimise.constraints.max_mass` must be one"),
 ])
-def test_errors_name_the_key_and_line(old, new, match):
+def test_errors_name_the_key_and_line(old, new, match, parse):
     text = TABLE.replace(old, new)
     with pytest.raises(InputError, match=match) as info:
         parse(text)

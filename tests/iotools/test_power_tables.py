@@ -1,13 +1,9 @@
-from pathlib import Path
-
 import pytest
 
 from wptskin.circuit.parts import PARTS
 from wptskin.errors import InputError, UnitError
 from wptskin.iotools import parse_design
 
-KANADA = Path(__file__).parents[2] / "coil_designs" / "kanada2025.toml"
-BASE = KANADA.read_text().split("[power]")[0]
 POWER = """[power]
 supply_voltage = "9 V"
 amplifier = "EPC9065"
@@ -35,12 +31,18 @@ current_limit = "1 A"
 """
 
 
+@pytest.fixture(scope="module")
+def base(kanada_path):
+    """The paper's design file up to its [power] table."""
+    return kanada_path.read_text().split("[power]")[0]
+
+
 def parse(text):
     return parse_design(text, path="d.toml")
 
 
-def test_power_table_with_own_parts():
-    design = parse(BASE + POWER)
+def test_power_table_with_own_parts(base):
+    design = parse(base + POWER)
     spec = design.power
     assert spec.supply_voltage == 9.0 and spec.amplifier is PARTS["EPC9065"]
     assert spec.diode.name == "MY_DIODE"
@@ -48,20 +50,20 @@ def test_power_table_with_own_parts():
     assert spec.diode.junction_capacitance == pytest.approx(80e-12, rel=1e-12, abs=0)
     assert spec.loads == (("power", 1.0), ("power", 1.2), ("power", 0.8))
     assert spec.initial_charge == 0.25 and spec.output_capacitance is None
-    ldo = parse(BASE + POWER.replace('regulator = "MIC29150-5.0"',
+    ldo = parse(base + POWER.replace('regulator = "MIC29150-5.0"',
                                      'regulator = "MY_LDO"')).power.regulator
     assert ldo.output_voltage == 3.3 and ldo.dropout == ((0.0, 0.03), (1.0, 0.3))
 
 
-def test_defaults_and_single_load():
-    text = BASE + '[power]\nsupply_voltage = "5 V"\nload_resistance = "25 ohm"\n'
+def test_defaults_and_single_load(base):
+    text = base + '[power]\nsupply_voltage = "5 V"\nload_resistance = "25 ohm"\n'
     spec = parse(text).power
     assert spec.diode is PARTS["PMEG6010"] and spec.regulator is PARTS["MIC29150-5.0"]
     assert spec.loads == (("resistance", 25.0),) * 3 and spec.manager is None
 
 
-def test_no_power_table():
-    assert parse(BASE).power is None
+def test_no_power_table(base):
+    assert parse(base).power is None
 
 
 @pytest.mark.parametrize("old, new, error, match, line_of", [
@@ -92,8 +94,8 @@ def test_no_power_table():
     ('dropout = [["0 A", "30 mV"], ["1 A", "300 mV"]]', 'dropout = [["0 A"]]', InputError,
      r"`parts.MY_LDO.dropout\[0\]` must be a pair", "dropout ="),
 ])
-def test_errors_name_the_key_and_line(old, new, error, match, line_of):
-    text = BASE + POWER.replace(old, new)
+def test_errors_name_the_key_and_line(old, new, error, match, line_of, base):
+    text = base + POWER.replace(old, new)
     with pytest.raises(error, match=match) as info:
         parse(text)
     assert info.value.path == "d.toml"

@@ -22,15 +22,23 @@ from hypothesis import strategies as st
 from wptskin.errors import FileFormatError, InputError, WptskinWarning
 from wptskin.iotools.touchstone import Measurement, read_touchstone
 
-DATA = Path(__file__).parents[1] / "data" / "touchstone"
-CORPUS = Path(__file__).parents[2].parent / "shared" / "touchstone" / "corpus"
+
+@pytest.fixture(scope="module")
+def conformance(root):
+    """The folder of the conformance suite's files (tests/data/touchstone)."""
+    return root / "tests" / "data" / "touchstone"
 
 
-def _corpus(name: str) -> Path:
-    path = CORPUS / name
-    if not path.is_file():
-        pytest.skip(f"corpus file {path} is absent")
-    return path
+@pytest.fixture(scope="module")
+def corpus(root):
+    """``corpus(name)``: a file of ../shared/touchstone/corpus; the test skips if absent."""
+    def find(name: str) -> Path:
+        path = root.parent / "shared" / "touchstone" / "corpus" / name
+        if not path.is_file():
+            pytest.skip(f"corpus file {path} is absent")
+        return path
+
+    return find
 
 
 # ---------------------------------------------------------------- malformed files
@@ -72,8 +80,8 @@ MALFORMED = [
 
 
 @pytest.mark.parametrize(("name", "message", "line"), MALFORMED, ids=[m[0] for m in MALFORMED])
-def test_malformed_file_raises_with_path_and_line(name, message, line):
-    path = DATA / name
+def test_malformed_file_raises_with_path_and_line(name, message, line, conformance):
+    path = conformance / name
     with pytest.raises(FileFormatError, match=message) as info:
         read_touchstone(path)
     assert info.value.path == str(path)
@@ -82,10 +90,10 @@ def test_malformed_file_raises_with_path_and_line(name, message, line):
     assert str(info.value).startswith(prefix + ": ")
 
 
-def test_every_conformance_file_is_tested_and_listed_in_readme():
-    readme = (DATA / "README.md").read_text(encoding="utf-8")
+def test_every_conformance_file_is_tested_and_listed_in_readme(conformance):
+    readme = (conformance / "README.md").read_text(encoding="utf-8")
     tested = {m[0] for m in MALFORMED} | set(VALID) | set(WARN)
-    files = {p.name for p in DATA.iterdir() if p.name != "README.md"}
+    files = {p.name for p in conformance.iterdir() if p.name != "README.md"}
     assert files == tested
     for name in files:
         assert f"`{name}`" in readme
@@ -142,9 +150,9 @@ VALID = {
 
 
 @pytest.mark.parametrize("name", sorted(VALID))
-def test_valid_file_loads_with_hand_computed_values(name):
+def test_valid_file_loads_with_hand_computed_values(name, conformance):
     f, s, z0, version = VALID[name]
-    m = read_touchstone(DATA / name)
+    m = read_touchstone(conformance / name)
     assert isinstance(m, Measurement)
     assert m.version == version
     assert m.warnings == ()
@@ -154,30 +162,32 @@ def test_valid_file_loads_with_hand_computed_values(name):
     np.testing.assert_allclose(m.network.s, np.array(s, dtype=complex), rtol=0, atol=1e-12)
     np.testing.assert_allclose(m.network.z0, np.broadcast_to(z0, (len(f), len(z0))),
                                rtol=0, atol=0)
-    assert m.path == DATA / name
+    assert m.path == conformance / name
 
 
-def test_v1_y_file_gives_the_hand_computed_admittance_and_impedance():
+def test_v1_y_file_gives_the_hand_computed_admittance_and_impedance(conformance):
     # y = Y * R (Touchstone 1.1/2.0): Y = [[2,-1],[-1,2]] / 50 S; Z = Y^-1 = [[100,50],[50,100]]/3
-    m = read_touchstone(DATA / "valid_y_v1.s2p")
+    m = read_touchstone(conformance / "valid_y_v1.s2p")
     np.testing.assert_allclose(m.network.y[0], [[0.04, -0.02], [-0.02, 0.04]], atol=1e-15)
     np.testing.assert_allclose(m.network.z[0], np.array([[100, 50], [50, 100]]) / 3,
                                rtol=1e-12)
 
 
-def test_v1_z_file_gives_the_hand_computed_impedance():
-    m = read_touchstone(DATA / "valid_z_v1.s1p")
+def test_v1_z_file_gives_the_hand_computed_impedance(conformance):
+    m = read_touchstone(conformance / "valid_z_v1.s1p")
     np.testing.assert_allclose(m.network.z[:, 0, 0], [100, 25 - 25j], rtol=1e-12)
 
 
-def test_comments_are_returned_without_the_bang():
-    assert read_touchstone(DATA / "valid_hz_ri.s1p").comments == ("1-port, Hz, RI",)
-    assert read_touchstone(DATA / "valid_latin1_comment.s1p").comments == ("coil L = 2 \u00b5H",)
-    assert read_touchstone(DATA / "valid_utf8_bom.s1p").comments == ("coil L = 2 \u00b5H",)
+def test_comments_are_returned_without_the_bang(conformance):
+    assert read_touchstone(conformance / "valid_hz_ri.s1p").comments == ("1-port, Hz, RI",)
+    assert read_touchstone(conformance / "valid_latin1_comment.s1p").comments == (
+        "coil L = 2 \u00b5H",)
+    assert read_touchstone(conformance / "valid_utf8_bom.s1p").comments == (
+        "coil L = 2 \u00b5H",)
 
 
-def test_measurement_is_frozen():
-    m = read_touchstone(DATA / "valid_hz_ri.s1p")
+def test_measurement_is_frozen(conformance):
+    m = read_touchstone(conformance / "valid_hz_ri.s1p")
     with pytest.raises(AttributeError):
         m.version = "2.0"
 
@@ -192,24 +202,24 @@ WARN = {
 
 
 @pytest.mark.parametrize("name", sorted(WARN))
-def test_suspect_file_loads_with_warning(name):
+def test_suspect_file_loads_with_warning(name, conformance):
     with pytest.warns(WptskinWarning, match=WARN[name]):
-        m = read_touchstone(DATA / name)
+        m = read_touchstone(conformance / name)
     assert len(m.warnings) == 1  # the same text is kept on the measurement
     assert re.search(WARN[name], m.warnings[0])
 
 
-def test_noise_block_is_not_read_as_s_data():
+def test_noise_block_is_not_read_as_s_data(conformance):
     with pytest.warns(WptskinWarning, match="noise"):
-        m = read_touchstone(DATA / "valid_noise_block.s2p")
+        m = read_touchstone(conformance / "valid_noise_block.s2p")
     np.testing.assert_allclose(m.frequency, [1e9, 2e9])
     # 0.1 at 90 deg = 0.1j (S21)
     np.testing.assert_allclose(m.network.s[0], [[0.5, 0.1j], [0.1j, 0.5]], atol=1e-15)
 
 
-def test_nonreciprocal_file_keeps_v1_order():
+def test_nonreciprocal_file_keeps_v1_order(conformance):
     with pytest.warns(WptskinWarning, match="reciprocal"):
-        m = read_touchstone(DATA / "warn_nonreciprocal.s2p")
+        m = read_touchstone(conformance / "warn_nonreciprocal.s2p")
     assert m.network.s[0, 1, 0] == pytest.approx(0.2, abs=1e-15)  # S21, the 2nd pair
     assert m.network.s[0, 0, 1] == pytest.approx(0.3, abs=1e-15)  # S12, the 3rd pair
 
@@ -252,8 +262,8 @@ def test_missing_file_and_directory_raise_input_error(tmp_path):
         read_touchstone(tmp_path)
 
 
-def test_size_cap(tmp_path):
-    path = DATA / "valid_hz_ri.s1p"
+def test_size_cap(tmp_path, conformance):
+    path = conformance / "valid_hz_ri.s1p"
     size = path.stat().st_size
     assert read_touchstone(path, max_bytes=size).version == "1.x"
     with pytest.raises(FileFormatError, match=f"at most max_bytes = {size - 1} bytes; got "
@@ -262,9 +272,9 @@ def test_size_cap(tmp_path):
 
 
 @pytest.mark.parametrize("bad", [0, -1, 1.5, True, "10"])
-def test_bad_max_bytes(bad):
+def test_bad_max_bytes(bad, conformance):
     with pytest.raises(InputError, match="`max_bytes` must be a positive integer"):
-        read_touchstone(DATA / "valid_hz_ri.s1p", max_bytes=bad)
+        read_touchstone(conformance / "valid_hz_ri.s1p", max_bytes=bad)
 
 
 def test_a_pickle_named_like_touchstone_is_never_unpickled(tmp_path):
@@ -276,8 +286,8 @@ def test_a_pickle_named_like_touchstone_is_never_unpickled(tmp_path):
 
 # ---------------------------------------------------------------- real data (corpus)
 
-def test_wpt_tools_sample_loads_with_warnings_and_manifest_z():
-    path = _corpus("wpt-tools_sample.s2p")
+def test_wpt_tools_sample_loads_with_warnings_and_manifest_z(corpus):
+    path = corpus("wpt-tools_sample.s2p")
     with pytest.warns(WptskinWarning) as record:
         m = read_touchstone(path)
     texts = [str(w.message) for w in record]
@@ -299,8 +309,8 @@ def test_wpt_tools_sample_loads_with_warnings_and_manifest_z():
     assert abs(z[0, 1] - z[1, 0]) / abs(z[1, 0]) == pytest.approx(0.01, abs=0.005)
 
 
-def test_wpt_tools_single_frequency():
-    path = _corpus("wpt-tools_sample_single_freq.s2p")
+def test_wpt_tools_single_frequency(corpus):
+    path = corpus("wpt-tools_sample_single_freq.s2p")
     with pytest.warns(WptskinWarning):
         m = read_touchstone(path)
     np.testing.assert_allclose(m.frequency, [1e6])
@@ -312,8 +322,8 @@ def test_wpt_tools_single_frequency():
     ("ferrite-cores_known-core-t37-43.s1p", 1010, 50e3, 100e6),
     ("loop-controller_20m310322.s1p", 500, 13.65e6, 14.35e6),
 ])
-def test_gpl_corpus_files_load(name, points, f0, f1):
-    path = _corpus(name)
+def test_gpl_corpus_files_load(name, points, f0, f1, corpus):
+    path = corpus(name)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", WptskinWarning)  # |S11| > 1 artefacts
         m = read_touchstone(path)
