@@ -197,11 +197,13 @@ def arcs_lines_sum(arcs, lines, a2):
     """Sum over arcs (n, 11) and line segments (m, 2, 3) of the Neumann integral [m]."""
     total = 0.0
     row = np.empty(6)
+    line = arcs.shape[0] * 0  # an int64, not a literal 0: one compiled _over_arc for both
     for i in range(arcs.shape[0]):
         for j in range(lines.shape[0]):
-            row[:3] = lines[j, 0]
-            row[3:] = lines[j, 1]
-            total += _over_arc(arcs[i], 0, row, a2)
+            for k in range(3):  # element by element: a slice copy compiles shape checks
+                row[k] = lines[j, 0, k]
+                row[3 + k] = lines[j, 1, k]
+            total += _over_arc(arcs[i], line, row, a2)
     return total
 
 
@@ -209,9 +211,10 @@ def arcs_lines_sum(arcs, lines, a2):
 def arcs_arcs_sum(arcs_a, arcs_b, a2):
     """Sum over two sets of arcs (n, 11), (m, 11) of the Neumann integral [m]."""
     total = 0.0
+    arc = arcs_a.shape[0] * 0 + 1  # an int64 (see arcs_lines_sum)
     for i in range(arcs_a.shape[0]):
         for j in range(arcs_b.shape[0]):
-            total += _over_arc(arcs_a[i], 1, arcs_b[j], a2)
+            total += _over_arc(arcs_a[i], arc, arcs_b[j], a2)
     return total
 
 
@@ -219,8 +222,9 @@ def arcs_arcs_sum(arcs_a, arcs_b, a2):
 def arcs_self_sum(arcs, a2):
     """Sum over all ordered pairs of one set of arcs, each with itself included [m]."""
     total = 0.0
+    arc = arcs.shape[0] * 0 + 1  # an int64 (see arcs_lines_sum)
     for i in range(arcs.shape[0]):
-        total += _over_arc(arcs[i], 1, arcs[i], a2)
+        total += _over_arc(arcs[i], arc, arcs[i], a2)
         for j in range(i + 1, arcs.shape[0]):
-            total += 2.0 * _over_arc(arcs[i], 1, arcs[j], a2)
+            total += 2.0 * _over_arc(arcs[i], arc, arcs[j], a2)
     return total

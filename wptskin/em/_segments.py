@@ -94,6 +94,9 @@ def pair(p0, p1, q0, q1, a2=0.0):
 
     ``a2`` > 0 [m^2] gives the reduced kernel 1/sqrt(R^2 + a2) instead of 1/R.
     """
+    # As tuples, so that every helper below is compiled for one argument type only.
+    p0, p1 = (p0[0], p0[1], p0[2]), (p1[0], p1[1], p1[2])
+    q0, q1 = (q0[0], q0[1], q0[2]), (q1[0], q1[1], q1[2])
     if a2 == 0.0 and (_same(p0, q0) or _same(p0, q1) or _same(p1, q0) or _same(p1, q1)):
         return _meeting(p0, p1, q0, q1)
     u = _sub(p1, p0)
@@ -249,13 +252,18 @@ def _near_parallel(p0, p1, q0, q1, a2):
     l, m = _norm(u), _norm(v)
     a, b = _scale(u, 1.0 / l), _scale(v, 1.0 / m)
     # Start from panels split where B's end points project onto A: the kinks of width h.
-    cuts = [0.0, l]
-    for q in (q0, q1):
-        t = _dot(_sub(q, p0), a)
-        if 0.0 < t < l:
-            cuts.append(t)
-    cuts.sort()
-    stack = [(cuts[i], cuts[i + 1]) for i in range(len(cuts) - 1)]
+    # (The cuts are ordered by hand: sorting a list costs numba seconds of compilation.)
+    t0, t1 = _dot(_sub(q0, p0), a), _dot(_sub(q1, p0), a)
+    inside0, inside1 = 0.0 < t0 < l, 0.0 < t1 < l
+    if inside0 and inside1 and t1 < t0:
+        t0, t1 = t1, t0
+    elif inside1 and not inside0:
+        t0, inside0, inside1 = t1, True, False
+    stack = [(0.0, l)]
+    if inside0:
+        stack = [(0.0, t0), (t0, l)]
+        if inside1:
+            stack = [(0.0, t0), (t0, t1), (t1, l)]
     total = 0.0
     scale = 0.0
     while stack:
