@@ -9,7 +9,6 @@ draws of the fitting study.
 
 import dataclasses
 import re
-from pathlib import Path
 
 import pytest
 from matplotlib.text import Text
@@ -21,7 +20,6 @@ from wptskin.report.build import build_document, write_design_report
 from wptskin.report.document import FigureItem, render_html
 from wptskin.specs import StudyOptions
 
-EXAMPLES = Path(__file__).parents[2] / "coil_designs" / "examples"
 DESIGNS = ["short_three_turn", "single_unit", "five_units", "hf_13mhz", "parallel_tuned"]
 
 #: Strings only the paper (or a [reference]) can bring into a report.
@@ -41,8 +39,8 @@ def reduced(design):
 
 
 @pytest.fixture(scope="module", params=DESIGNS)
-def report(request):
-    design = read_design(EXAMPLES / f"{request.param}.toml")
+def report(request, examples):
+    design = read_design(examples / f"{request.param}.toml")
     document, outcomes = build_document(reduced(design), progress=False)
     return design, document, outcomes, render_html(document)
 
@@ -91,8 +89,8 @@ def test_the_studies_ran_over_the_designs_own_ranges(report):
     assert "(pair_direct)" in table.title  # the paper's measure, named
 
 
-def test_a_13_56_mhz_design_is_checked_across_13_553_13_567_mhz():
-    design = read_design(EXAMPLES / "hf_13mhz.toml")
+def test_a_13_56_mhz_design_is_checked_across_13_553_13_567_mhz(examples):
+    design = read_design(examples / "hf_13mhz.toml")
     assert design.frequency == 13.56e6
     document, _ = build_document(reduced(design), progress=False, sections=["summary"])
     table = next(i for i in document.sections[0].items if hasattr(i, "rows")
@@ -100,8 +98,8 @@ def test_a_13_56_mhz_design_is_checked_across_13_553_13_567_mhz():
     assert any("13.553-13.567 MHz" in row[0] for row in table.rows)
 
 
-def test_a_section_that_cannot_run_says_why_and_the_rest_is_written(tmp_path, capsys):
-    source = (EXAMPLES / "short_three_turn.toml").read_text()
+def test_a_section_that_cannot_run_says_why_and_the_rest_is_written(tmp_path, capsys, examples):
+    source = (examples / "short_three_turn.toml").read_text()
     # an S of radius 20 cm needs 2 pi 20 = 126 cm of body: this one has 35 cm
     bad = tmp_path / "bad.toml"
     bad.write_text(source + '\n[studies.bending]\nvalues = ["20 cm"]\n'
@@ -122,9 +120,9 @@ def test_a_section_that_cannot_run_says_why_and_the_rest_is_written(tmp_path, ca
     assert "Traceback" not in html
 
 
-def test_sections_and_skip_select(tmp_path, capsys):
+def test_sections_and_skip_select(tmp_path, capsys, examples):
     out = tmp_path / "report"
-    design = EXAMPLES / "short_three_turn.toml"
+    design = examples / "short_three_turn.toml"
     assert main(["report", str(design), "-o", str(out), "--no-pdf", "--quiet",
                  "--sections", "summary,coils,geometry", "--skip", "geometry",
                  "--verbose"]) == 0
@@ -135,15 +133,15 @@ def test_sections_and_skip_select(tmp_path, capsys):
     assert headings[1:] == ["Summary", "Coils and link", "Assumptions and calibration"]
 
 
-def test_unknown_section_names_are_one_clear_error(capsys):
-    code = main(["report", str(EXAMPLES / "single_unit.toml"), "--sections", "summry"])
+def test_unknown_section_names_are_one_clear_error(capsys, examples):
+    code = main(["report", str(examples / "single_unit.toml"), "--sections", "summry"])
     assert code == 1
     assert ("`sections` must name sections among summary, geometry, coils"
             in capsys.readouterr().err)
 
 
-def test_a_pdf_for_a_design_with_one_unit(tmp_path):
-    design = reduced(read_design(EXAMPLES / "single_unit.toml"))
+def test_a_pdf_for_a_design_with_one_unit(tmp_path, examples):
+    design = reduced(read_design(examples / "single_unit.toml"))
     paths, outcomes = write_design_report(design, tmp_path, progress=False,
                                           sections=["summary", "coils", "power"])
     assert [p.name for p in paths] == ["index.html", "report.pdf"]

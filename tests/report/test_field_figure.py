@@ -1,18 +1,14 @@
-from pathlib import Path
-
 import numpy as np
 import pytest
 
 from wptskin.em import magnetic_field
-from wptskin.iotools import read_design
 from wptskin.report.field_figure import field_figure, field_maps
-
-KANADA = Path(__file__).parents[2] / "coil_designs" / "kanada2025.toml"
 
 
 @pytest.fixture(scope="module")
-def design():
-    return read_design(KANADA)
+def design(kanada):
+    """The paper's design (the root conftest's ``kanada``)."""
+    return kanada
 
 
 def test_maps_are_biot_savart_of_the_tx(design):

@@ -1,17 +1,13 @@
-from pathlib import Path
-
 import pytest
 from matplotlib.patches import Circle
 
-from wptskin.iotools import read_design
 from wptskin.report.geometry_figure import geometry_figure, save_figure
-
-KANADA = Path(__file__).parents[2] / "coil_designs" / "kanada2025.toml"
 
 
 @pytest.fixture(scope="module")
-def design():
-    return read_design(KANADA)
+def design(kanada):
+    """The paper's design (the root conftest's ``kanada``)."""
+    return kanada
 
 
 def texts(ax):

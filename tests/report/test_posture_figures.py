@@ -58,27 +58,23 @@ def test_obstacle_figure_marks_held_section_and_resets(tmp_path):
     assert save_figure(fig, tmp_path / "obstacle.png").exists()
 
 
-def test_posture_bending_and_gait_figures():
-    from pathlib import Path
-
+def test_posture_bending_and_gait_figures(kanada):
     from wptskin.bending import bending_study, gait_series, shape_chain
-    from wptskin.iotools import read_design
     from wptskin.report.posture_figures import bending_figure, gait_figure, posture_figure
 
-    design = read_design(Path(__file__).parents[2] / "coil_designs" / "kanada2025.toml")
-    chain = shape_chain(design, "C", 0.06)
-    fig = posture_figure(design, chain, design.coils(chain))
+    chain = shape_chain(kanada, "C", 0.06)
+    fig = posture_figure(kanada, chain, kanada.coils(chain))
     ax = fig.axes[0]
     labels = [line.get_label() for line in ax.lines]
     assert {"body centreline", "TX", "RX", "drive loop"} <= set(labels)
     assert {t.get_text() for t in ax.texts} == {"unit 1", "unit 2", "fixed unit"}
     assert ax.get_aspect() == 1.0
-    rows = bending_study(design, radii=(0.06,))
-    eff, ind = bending_figure(rows, design).axes
+    rows = bending_study(kanada, radii=(0.06,))
+    eff, ind = bending_figure(rows, kanada).axes
     assert [line.get_label() for line in eff.lines][:2] == [
         "C: matched maximum", "C: capacitors and loads of the straight body"]
     assert len(ind.lines[1].get_xdata()) == 1
-    phases, results = gait_series(design, steps=3)
-    k_ax, e_ax = gait_figure(phases, results, design).axes
+    phases, results = gait_series(kanada, steps=3)
+    k_ax, e_ax = gait_figure(phases, results, kanada).axes
     assert len(k_ax.lines) == 3 and len(k_ax.lines[0].get_xdata()) == 3
     assert "all RX, matched" in [line.get_label() for line in e_ax.lines]

@@ -1,18 +1,14 @@
 import json
-from pathlib import Path
 
 import numpy as np
 import pytest
 
-from wptskin.iotools import read_design
 from wptskin.report.tables import coil_table
-
-KANADA = Path(__file__).parents[2] / "coil_designs" / "kanada2025.toml"
 
 
 @pytest.fixture(scope="module")
-def table():
-    return coil_table(read_design(KANADA))
+def table(kanada):
+    return coil_table(kanada)
 
 
 def test_columns_and_values_in_si(table):
@@ -47,13 +43,12 @@ def test_json_has_the_printed_rows_as_si_numbers(table):
     assert data["coils"][0]["length"] == pytest.approx(0.55)
 
 
-def test_inductance_table_rows():
+def test_inductance_table_rows(kanada):
     from wptskin.link import coil_parameters
     from wptskin.report.tables import inductance_table
 
-    design = read_design(KANADA)
-    params = coil_parameters(design)
-    table = inductance_table(params, design)
+    params = coil_parameters(kanada)
+    table = inductance_table(params, kanada)
     labels = [r.label for r in table.rows]
     assert labels[:5] == ["L", "R DC", "R skin", "R", "Q"]
     assert len(labels) == 5 + 2 * 5
@@ -62,13 +57,12 @@ def test_inductance_table_rows():
     assert "µH" in table.to_text()
 
 
-def test_the_bending_table_names_its_measures_and_gives_the_pair_direct_minimum():
+def test_the_bending_table_names_its_measures_and_gives_the_pair_direct_minimum(kanada):
     from wptskin.bending import bending_study
     from wptskin.report.tables import study_table
 
-    design = read_design(Path(__file__).parents[2] / "coil_designs" / "kanada2025.toml")
-    rows = bending_study(design, (0.06,))
-    table = study_table([r.name for r in rows], [r.result for r in rows], design, "t")
+    rows = bending_study(kanada, (0.06,))
+    table = study_table([r.name for r in rows], [r.result for r in rows], kanada, "t")
     lowest = next(r for r in table.rows if r.label == "lowest RX alone, TX driven directly")
     assert lowest.values == tuple(float(min(r.result.pair_direct_efficiency)) for r in rows)
     notes = {n.label: n.values[0] for n in table.notes}
