@@ -77,19 +77,14 @@ def test_bad_placements(tx):
         conform(tx, c_shape(0.4, 0.015), start=0.2)
 
 
-def test_gaps_are_kept_on_a_bent_body():
-    from pathlib import Path
-
-    from wptskin.iotools import read_design
-
-    design = read_design(Path(__file__).parents[2] / "coil_designs" / "kanada2025.toml")
-    chain = c_shape(design.body_length, 0.06, centre=0.2)
-    tx, *rxs, loop = design.coils(chain)
+def test_gaps_are_kept_on_a_bent_body(kanada):
+    chain = c_shape(kanada.body_length, 0.06, centre=0.2)
+    tx, *rxs, loop = kanada.coils(chain)
     # Top placement: every RX lies 1 cm below the TX plane and the loop 5 mm above it.
     assert np.all(tx.points[:, 2] >= 0)
     for rx in rxs:
-        np.testing.assert_allclose(rx.points[:, 2], -design.tx_rx_distance, atol=1e-15)
-    np.testing.assert_allclose(loop.points[:, 2], design.drive_loop.distance, atol=1e-15)
+        np.testing.assert_allclose(rx.points[:, 2], -kanada.tx_rx_distance, atol=1e-15)
+    np.testing.assert_allclose(loop.points[:, 2], kanada.drive_loop.distance, atol=1e-15)
     # Unit 1 sits at the apex of the C: its centre is on the backbone at s = 20 cm.
     centre = (rxs[0].points.max(axis=0) + rxs[0].points.min(axis=0)) / 2
     pos, _, _ = chain.frame(0.2)

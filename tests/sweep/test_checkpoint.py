@@ -32,13 +32,13 @@ def case_files(folder):
 
 
 def test_resume_after_sigkill_is_identical_to_an_uninterrupted_run(
-        tmp_path, design, grid8, serial8, kanada_path, grid8_text):
+        tmp_path, design, grid8, serial8, kanada_path, grid8_text, root):
     folder = tmp_path / "ckpt"
     code = ("from wptskin.iotools import read_design\n"
             "from wptskin.sweep import cartesian, run_sweep\n"
             f"run_sweep(read_design({str(kanada_path)!r}), cartesian({grid8_text}),\n"
             f"          checkpoint={str(folder)!r}, workers=1, progress=False)\n")
-    proc = subprocess.Popen([sys.executable, "-c", code], cwd=kanada_path.parents[1])
+    proc = subprocess.Popen([sys.executable, "-c", code], cwd=root)
     try:
         deadline = time.monotonic() + 60
         while len(case_files(folder)) < 4 and proc.poll() is None:
