@@ -1,4 +1,5 @@
 import base64
+import io
 import os
 import re
 import shutil
@@ -348,3 +349,62 @@ def test_chromium_console_check_sees_errors(tmp_path):
     code, console, _ = chromium_screenshot(page, tmp_path)
     assert code == 0
     assert len(console) == 1 and '"boom"' in console[0]
+
+
+# --- PDF text ----------------------------------------------------------------------------
+
+def text_document():
+    table = coil_table(read_design(KANADA))
+    return Document("Text & <pages>", "drawn straight through the PDF renderer $x$", [
+        Section("Prose", [TextItem("A paragraph long enough to be wrapped over several "
+                                   "lines of the page, with a dollar $ sign. " * 6),
+                          TextItem("Another, after a blank line.")]),
+        Section("Tables", [table_item(table, "The coils."), PreItem(table.to_text())]),
+    ], {"wptskin": "test", "design file": "kanada2025.toml"})
+
+
+def test_pdf_text_lines_are_drawn_as_text_artists_draw_them(monkeypatch):
+    # The page's lines go straight to the PDF renderer: the file must be the one that a
+    # matplotlib Text artist per line gives (the earlier way), byte for byte.
+    from matplotlib.backends.backend_pdf import PdfFile
+
+    from wptskin.report import document
+    from wptskin.report.render import draw_pdf
+
+    monkeypatch.setenv("SOURCE_DATE_EPOCH", "0")
+    doc = text_document()
+    direct = io.BytesIO()
+    document._pdf_file(doc, direct)
+    pages = document._layout(doc)
+    assert len(pages) == 3 and all(not p.placed for p in pages)
+    assert sum(len(p.lines) for p in pages) > 40
+    artists = io.BytesIO()
+    file = PdfFile(artists, metadata={"Title": doc.title, "Subject": doc.subtitle,
+                                      "Creator": "wptskin"})
+    for page in pages:
+        for x, y, text, style in page.lines:
+            page.figure.text(x, y, text, ha="left", va="baseline",
+                             **document._STYLES[style])
+        file.newPage(*document._PAGE)
+        draw_pdf(file, page.figure)
+        file.endStream()
+    file.finalize()
+    file.close()
+    assert direct.getvalue() == artists.getvalue()
+
+
+PDFTOTEXT = shutil.which("pdftotext")
+
+
+@pytest.mark.skipif(PDFTOTEXT is None, reason="no pdftotext (poppler-utils)")
+def test_pdf_text_reads_back(tmp_path):
+    doc = text_document()
+    path = write_pdf(doc, tmp_path / "r.pdf")
+    text = subprocess.run([PDFTOTEXT, "-layout", str(path), "-"], capture_output=True,
+                          text=True, check=True, timeout=60).stdout
+    words = " ".join(text.split())
+    assert "Text & <pages>" in text and "drawn straight through the PDF renderer $x$" in text
+    assert "with a dollar $ sign." in words and "Another, after a blank line." in words
+    for line in doc.sections[1].items[1].text.splitlines()[:4]:
+        assert " ".join(line.split()) in words
+    assert text.count("\f") == 3  # one form feed a page

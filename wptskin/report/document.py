@@ -12,8 +12,11 @@ hands it to :func:`write_report`. That writes
   and figures (vector graphics scaled into the text's width) from the top of a new page
   down (:func:`write_pdf`), drawn by matplotlib's PDF backend.
 
-Each file goes through a temporary file in the output folder and is moved into place only
-when both are complete, so an interrupted or failed run leaves an earlier report as it was.
+The PNGs are rendered in a worker process while this one draws the PDF
+(:class:`~wptskin.report.render.FigureRenderer`, which a caller may also start early and
+feed figures as they are made). Both files are made in memory, then each goes through a
+temporary file in the output folder and is moved into place only when both are complete,
+so an interrupted or failed run leaves an earlier report as it was.
 
 Examples
 --------
@@ -32,27 +35,28 @@ import os
 import re
 import textwrap
 from collections.abc import Callable, Sequence
+from contextlib import ExitStack
 from dataclasses import dataclass, field
 from functools import lru_cache
 from pathlib import Path
 
 import jinja2
+import matplotlib as mpl
+import numpy as np
 from matplotlib.backends.backend_agg import RendererAgg
-from matplotlib.backends.backend_mixed import MixedModeRenderer
 from matplotlib.backends.backend_pdf import Op, PdfFile, RendererPdf
+from matplotlib.colors import to_rgba
 from matplotlib.figure import Figure
 from matplotlib.font_manager import FontProperties
 
 from wptskin.errors import InputError
 from wptskin.iotools._atomic import atomic_paths
+from wptskin.report.render import HTML_DPI, FigureRenderer, Rendering, draw_pdf, png
 from wptskin.report.tables import Table, _show, _tidy
 
 __all__ = ["FigureItem", "TableItem", "TextItem", "PreItem", "Section", "Document",
            "table_item", "render_html", "write_pdf", "write_report", "safe_output_path",
            "HTML_TABLE_COLUMNS", "HTML_TABLE_CHARS"]
-
-HTML_DPI = 110
-"""Resolution of the PNG figures embedded in the HTML page."""
 
 #: The most columns of one HTML table block (the row labels included): wider tables are
 #: split into blocks that each repeat the labels, so that each fits an A4 page.
@@ -216,12 +220,6 @@ def _unique_ids(titles: Sequence[str]) -> list[str]:
     return ids
 
 
-def _png(figure: Figure, dpi: int = HTML_DPI) -> bytes:
-    buf = io.BytesIO()
-    figure.savefig(buf, format="png", dpi=dpi)
-    return buf.getvalue()
-
-
 @lru_cache(maxsize=1)
 def _environment() -> jinja2.Environment:
     return jinja2.Environment(loader=jinja2.PackageLoader("wptskin.report", "templates"),
@@ -284,10 +282,10 @@ def _html_table_blocks(item: TableItem) -> list[dict]:
              "rows": [[row[i] for i in cols] for row in item.rows]} for cols in blocks]
 
 
-def _html_item(item) -> dict:
+def _html_item(item, png_of: Callable[[Figure], bytes]) -> dict:
     if isinstance(item, FigureItem):
         # Base64 has only letters, digits, '+', '/' and '=': autoescaping leaves it as is.
-        uri = "data:image/png;base64," + base64.b64encode(_png(item.figure)).decode("ascii")
+        uri = "data:image/png;base64," + base64.b64encode(png_of(item.figure)).decode("ascii")
         return {"kind": "figure", "title": item.title, "caption": item.caption, "src": uri}
     if isinstance(item, TableItem):
         return {"kind": "table", "title": item.title, "caption": item.caption,
@@ -320,10 +318,17 @@ def render_html(document: Document) -> str:
     The page prints on A4: preformatted text wraps (its spaces kept, so aligned columns
     stay aligned where lines fit), and a table wider than :data:`HTML_TABLE_COLUMNS`
     columns or :data:`HTML_TABLE_CHARS` characters is shown as several tables, each
-    with the row labels and a share of the other columns.
+    with the row labels and a share of the other columns. The figures are drawn at
+    :data:`HTML_DPI`, in this process.
     """
+    return _render_html(document, png)
+
+
+def _render_html(document: Document, png_of: Callable[[Figure], bytes]) -> str:
+    """:func:`render_html` with each figure's PNG bytes from ``png_of(figure)``."""
     ids = _unique_ids([s.title for s in document.sections])
-    sections = [{"id": sid, "title": s.title, "items": [_html_item(i) for i in s.items]}
+    sections = [{"id": sid, "title": s.title,
+                 "items": [_html_item(i, png_of) for i in s.items]}
                 for sid, s in zip(ids, document.sections, strict=True)]
     template = _environment().get_template("report.html.j2")
     return template.render(title=document.title, subtitle=document.subtitle,
@@ -382,13 +387,17 @@ _GAP = 0.1  # inches between a figure and its title or caption
 _MAX_CAPTION = 0.3  # of the text's height: a longer caption may continue on the next page
 
 
+@lru_cache(maxsize=len(_STYLES))
+def _font(style: str) -> FontProperties:
+    """The font of a style (what a ``Text`` with the style's keywords would use)."""
+    font = _STYLES[style]
+    return FontProperties(family=font["family"], size=font["fontsize"], weight=font["weight"])
+
+
 @lru_cache(maxsize=4096)
 def _text_width(text: str, style: str) -> float:
     """The width of a line of text in a style [in], as matplotlib lays it out."""
-    font = _STYLES[style]
-    prop = FontProperties(family=font["family"], size=font["fontsize"],
-                          weight=font["weight"])
-    width, _, _ = _measure().get_text_width_height_descent(text, prop, ismath=False)
+    width, _, _ = _measure().get_text_width_height_descent(text, _font(style), ismath=False)
     return width / 72
 
 
@@ -417,13 +426,16 @@ def _line_height(style: str) -> float:
 
 @dataclass
 class _Page:
-    """One A4 page: a figure holding its text, and the caller's figures placed on it.
+    """One A4 page: its figure (background, page number), text, and the caller's figures.
 
-    ``placed`` holds ``(figure, x, y, scale)``: the figure's lower left corner at
-    ``(x, y)`` [in] from the page's, drawn ``scale`` times its size.
+    ``lines`` holds ``(x, y, text, style)``: a line of text with its baseline's left end
+    at ``(x, y)`` in the page's figure coordinates [1]. ``placed`` holds
+    ``(figure, x, y, scale)``: a caller's figure with its lower left corner at ``(x, y)``
+    [in] from the page's, drawn ``scale`` times its size.
     """
 
     figure: Figure
+    lines: list = field(default_factory=list)
     placed: list = field(default_factory=list)
 
 
@@ -465,8 +477,8 @@ class _Flow:
                 continue  # no blank line at the top of a page
             self.y -= height
             if text:
-                self.pages[-1].figure.text(_MARGIN / _PAGE[0], self.y / _PAGE[1], text,
-                                           ha="left", va="baseline", **_STYLES[style])
+                self.pages[-1].lines.append((_MARGIN / _PAGE[0], self.y / _PAGE[1], text,
+                                             style))
             self.fresh = False
 
     def figure(self, item: FigureItem) -> None:
@@ -537,41 +549,53 @@ def _layout(document: Document) -> list[_Page]:
     return flow.pages
 
 
-def _draw(file: PdfFile, figure: Figure) -> None:
-    """Draw a figure into the current page of a PDF, at 72 dpi (one unit a point).
+def _draw_lines(page: _Page) -> Callable[[RendererPdf], None]:
+    """Draw a page's lines straight through the PDF renderer.
 
-    The PDF backend clips every unfilled path to the file's page size [in], so that is
-    set to the figure's own size while it is drawn: a figure wider than the page, drawn
-    scaled down, would otherwise lose the lines right of the page's width.
+    The same drawing calls as a ``Text(x, y, line, ha="left", va="baseline")`` of the
+    page's figure for each line (the same graphics state, position and font), without
+    matplotlib's text layout, which would only measure the line to align it.
     """
-    dpi, page = figure.dpi, (file.width, file.height)
-    figure.dpi = 72
-    try:
-        width, height = figure.get_size_inches()
-        file.width, file.height = width, height
-        renderer = MixedModeRenderer(figure, width, height, dpi,
-                                     RendererPdf(file, dpi, height, width))
-        figure.draw(renderer)
-        renderer.finalize()
-    finally:
-        figure.dpi = dpi
-        file.width, file.height = page
+    def draw(renderer: RendererPdf) -> None:
+        if not page.lines:
+            return
+        points = page.figure.transFigure.transform(
+            np.array([(x, y) for x, y, _, _ in page.lines], dtype=float))
+        for (x, y), (_, _, text, style) in zip(points, page.lines, strict=True):
+            gc = renderer.new_gc()
+            colour = _STYLES[style].get("color", mpl.rcParams["text.color"])
+            gc.set_foreground(to_rgba(colour), isRGBA=True)
+            gc.set_alpha(None)
+            gc.set_url(None)
+            gc.set_antialiased(mpl.rcParams["text.antialiased"])
+            gc.set_snap(None)
+            gc.set_clip_path(None)
+            renderer.draw_text(gc, float(x), float(y), text, _font(style), 0.0)
+            gc.restore()
+    return draw
 
 
-def _pdf_file(document: Document, path: Path) -> None:
+def _pdf_file(document: Document, target,
+              rendering: Callable[[Figure], Rendering] | None = None) -> None:
+    """Write the document's PDF to ``target`` (a path or a binary file object).
+
+    ``rendering(figure)``, when given, gives each figure's :class:`Rendering`, whose
+    layout (if any) the figure's drawing uses instead of running its layout engine.
+    """
     pages = _layout(document)
     metadata = {"Title": document.title, "Subject": document.subtitle, "Creator": "wptskin"}
-    file = PdfFile(path, metadata=metadata)
+    file = PdfFile(target, metadata=metadata)
     try:
         for page in pages:
             file.newPage(*_PAGE)
-            _draw(file, page.figure)
+            draw_pdf(file, page.figure, then=_draw_lines(page))
             for fig, x, y, scale in page.placed:
                 # the figure drawn scaled in its box: vector graphics, fonts and all
+                layout = rendering(fig).layout if rendering is not None else None
                 width, height = fig.get_size_inches()
                 file.output(Op.gsave, scale, 0, 0, scale, 72 * x, 72 * y, Op.concat_matrix,
                             0, 0, 72 * width, 72 * height, Op.rectangle, Op.clip, Op.endpath)
-                _draw(file, fig)
+                draw_pdf(file, fig, layout)
                 file.output(Op.grestore)
             file.endStream()
         file.finalize()
@@ -675,7 +699,7 @@ def _atomic(outputs: list[tuple[Path, Callable[[Path], None]]]) -> None:
 
 def write_report(document: Document, directory: str | os.PathLike,
                  html_name: str = "index.html", pdf_name: str = "report.pdf",
-                 pdf: bool = True) -> list[Path]:
+                 pdf: bool = True, renderer: FigureRenderer | None = None) -> list[Path]:
     """Write the report's HTML page and PDF into a folder.
 
     Parameters
@@ -688,6 +712,11 @@ def write_report(document: Document, directory: str | os.PathLike,
         The file names, each a plain name inside ``directory``.
     pdf : bool, optional
         Whether to write the PDF too.
+    renderer : FigureRenderer or None, optional
+        Renders the HTML's PNGs (its dpi is theirs); a caller that started one and
+        submitted the figures as they were made passes it here, and the renderings
+        already done are used. None starts one for this call (with the PDF; without
+        it, the PNGs are drawn in this process) and stops it on return.
 
     Returns
     -------
@@ -701,20 +730,40 @@ def write_report(document: Document, directory: str | os.PathLike,
 
     Notes
     -----
-    Both files are first written in full to temporary files in ``directory`` and only
-    then moved over the old ones, so a failure (or an interruption before the move) leaves
-    an earlier report as it was and removes the temporary files.
+    Every figure is submitted to the renderer first; this process then draws the PDF
+    while the worker renders the PNGs (and each figure's layout for the PDF, which
+    the PDF's drawing then reuses), and writes the HTML page from them. The files are
+    the same as when everything is drawn in this process.
+
+    Both files are made in memory and then written to temporary files in ``directory``
+    and only then moved over the old ones, so a failure (or an interruption before the
+    move) leaves an earlier report as it was and removes the temporary files.
     """
     html_path = safe_output_path(directory, html_name, label="html_name")
     if pdf:
         pdf_path = safe_output_path(directory, pdf_name, label="pdf_name")
         if pdf_path.name == html_path.name:
             raise InputError(f"`pdf_name` must differ from `html_name`; got {pdf_name!r}.")
-    html = render_html(document)
+    figures = [item.figure for section in document.sections for item in section.items
+               if isinstance(item, FigureItem)]
+    with ExitStack() as stack:
+        if renderer is None:
+            renderer = stack.enter_context(
+                FigureRenderer(HTML_DPI, pdf_layout=pdf, workers=None if pdf else 0))
+        pending = {id(figure): renderer.submit(figure) for figure in figures}
+
+        def rendering(figure: Figure) -> Rendering:
+            return pending[id(figure)].result()
+
+        if pdf:
+            buffer = io.BytesIO()
+            _pdf_file(document, buffer, rendering)
+            pdf_bytes = buffer.getvalue()
+        html = _render_html(document, lambda figure: rendering(figure).png)
     outputs: list[tuple[Path, Callable[[Path], None]]] = [
         (html_path, lambda tmp: tmp.write_text(html, encoding="utf-8"))]
     if pdf:
-        outputs.append((pdf_path, lambda tmp: _pdf_file(document, tmp)))
+        outputs.append((pdf_path, lambda tmp: tmp.write_bytes(pdf_bytes)))
     Path(directory).mkdir(parents=True, exist_ok=True)
     _atomic(outputs)
     return [path for path, _ in outputs]

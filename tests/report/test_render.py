@@ -1,0 +1,300 @@
+"""The figure renderer: PNGs from a worker process, the PDF's layout frozen, fallbacks."""
+
+import io
+import pickle
+
+import matplotlib
+import numpy as np
+import pytest
+from matplotlib.backends.backend_pdf import PdfFile
+from matplotlib.figure import Figure
+from matplotlib.layout_engine import ConstrainedLayoutEngine
+
+from wptskin.errors import InputError
+from wptskin.report import render
+from wptskin.report.document import Document, FigureItem, Section, TextItem, write_report
+from wptskin.report.render import (
+    HTML_DPI,
+    FigureRenderer,
+    draw_pdf,
+    pdf_layout,
+    png,
+    render_workers,
+)
+
+matplotlib.use("Agg")
+
+
+def plain():
+    fig = Figure(figsize=(3, 2), layout="constrained")
+    ax = fig.add_subplot()
+    ax.plot([0, 1, 2], [1, 3, 2], label="k")
+    ax.set(title="k against s", xlabel="s [m]", ylabel="k [1]")
+    ax.legend()
+    return fig
+
+
+def decorated():
+    """Constrained layout with everything it places: suptitle, sup-labels, a colour bar,
+    a twin axes and a fixed-aspect map."""
+    fig = Figure(figsize=(7, 4.5), layout="constrained")
+    axes = fig.subplots(2, 2)
+    y, x = np.mgrid[0:1:12j, 0:2:16j]
+    mesh = axes[0, 0].pcolormesh(x, y, np.sin(6 * x) * np.cos(4 * y), shading="auto")
+    axes[0, 0].set_aspect("equal")
+    fig.colorbar(mesh, ax=axes[0, 0], label="B [uT]")
+    axes[0, 1].plot(np.linspace(0, 1, 50), np.linspace(0, 1, 50) ** 2)
+    twin = axes[0, 1].twinx()
+    twin.plot([0, 1], [10, 1000], color="tab:red")
+    twin.set_ylabel("a long right-hand label [ohm]")
+    axes[1, 0].bar(["one", "two", "three"], [3, 1, 2])
+    axes[1, 1].semilogy([1, 2, 3], [1e-3, 1, 1e3])
+    axes[1, 1].set_title("efficiency $\\eta$ (mathtext)")
+    fig.suptitle("A suptitle that constrained layout places")
+    fig.supxlabel("a shared x label")
+    fig.supylabel("a shared y label")
+    return fig
+
+
+def unlaid():
+    fig = Figure(figsize=(3, 2))  # no layout engine: positions as given
+    fig.add_axes((0.15, 0.2, 0.7, 0.7)).plot([0, 1], [0, 1])
+    return fig
+
+
+FIGURES = [plain, decorated, unlaid]
+
+
+def pdf_page(figure, layout=None):
+    """One A4 PDF page holding the figure, as bytes."""
+    buf = io.BytesIO()
+    file = PdfFile(buf)
+    file.newPage(8.27, 11.69)
+    draw_pdf(file, figure, layout)
+    file.endStream()
+    file.finalize()
+    file.close()
+    return buf.getvalue()
+
+
+def positions(figure):
+    return np.array([ax.get_position().get_points() for ax in figure.axes])
+
+
+@pytest.fixture()
+def layouts_run(monkeypatch):
+    """Counts the constrained layouts run in this process."""
+    count = {"n": 0}
+    execute = ConstrainedLayoutEngine.execute
+
+    def counted(self, fig):
+        count["n"] += 1
+        return execute(self, fig)
+
+    monkeypatch.setattr(ConstrainedLayoutEngine, "execute", counted)
+    return count
+
+
+@pytest.fixture(autouse=True)
+def one_worker(monkeypatch):
+    monkeypatch.setenv("WPTSKIN_RENDER_WORKERS", "1")  # fork or not, as pool_context says
+    monkeypatch.setenv("SOURCE_DATE_EPOCH", "0")  # the PDFs' dates: bytes comparable
+
+
+@pytest.fixture(scope="module")
+def worker():
+    """One renderer with its worker process for the tests that need no special set-up."""
+    with FigureRenderer(workers=1) as renderer:
+        yield renderer
+
+
+@pytest.mark.parametrize("make", FIGURES)
+def test_worker_png_is_the_same_bytes_as_in_this_process(make, worker):
+    pending = worker.submit(make())
+    assert pending.in_worker and worker.workers == 1
+    rendering = pending.result()
+    assert rendering.png.startswith(b"\x89PNG\r\n\x1a\n")
+    assert rendering.png == png(make(), HTML_DPI)
+
+
+@pytest.mark.parametrize("make", FIGURES)
+def test_frozen_layout_draws_the_pdf_geometry_of_a_fresh_layout(make, layouts_run, worker):
+    # Today's order in one process: the PNG, then the PDF with its own layout.
+    here = make()
+    png(here)
+    expected = pdf_page(here)
+    expected_positions = positions(here)
+    # The worker's PNG and layout; this process draws the PDF without laying out.
+    rendering = worker.submit(there := make()).result()
+    assert (rendering.layout is None) == (there.get_layout_engine() is None)
+    layouts_run["n"] = 0
+    page = pdf_page(there, rendering.layout)
+    assert layouts_run["n"] == 0  # no layout ran here, whether frozen or not needed
+    # Same placement to 1e-9 of the figure (in fact to the bit) and the same page.
+    np.testing.assert_allclose(positions(there), expected_positions, rtol=0, atol=1e-9)
+    assert page == expected
+    assert type(there.get_layout_engine()) is type(here.get_layout_engine())  # restored
+
+
+def test_pdf_layout_differs_from_the_png_layout():
+    # Why the PNG's placement cannot simply be reused for the PDF: constrained layout
+    # measures text at the figure's dpi (110 for the PNG, 72 for the PDF).
+    fig = decorated()
+    png(fig)
+    at_png = positions(fig)
+    layout = pdf_layout(fig)
+    at_pdf = np.array([active for active, _ in layout.axes])
+    assert np.abs(at_pdf - at_png).max() > 1e-4
+
+
+def test_warnings_in_the_worker_reach_the_caller(worker):
+    def squeezed():
+        fig = Figure(figsize=(0.6, 0.5), layout="constrained")
+        ax = fig.add_subplot()
+        ax.set_title("a title far too long for so small a figure")
+        ax.set_ylabel("and a long label too")
+        return fig
+
+    with pytest.warns(UserWarning, match="constrained_layout not applied"):
+        png(squeezed())
+    pending = worker.submit(squeezed())
+    assert pending.in_worker
+    with pytest.warns(UserWarning, match="constrained_layout not applied"):
+        pending.result()
+
+
+def test_a_figure_is_rendered_once_and_kept_for_later(worker):
+    figure = plain()
+    first = worker.submit(figure)
+    assert worker.submit(figure) is first
+    data = first.result().png
+    assert first.done() and first.result().png is data
+
+
+# --- fallbacks to this process -------------------------------------------------------------
+
+def test_no_worker_when_the_environment_says_zero(monkeypatch):
+    monkeypatch.setenv("WPTSKIN_RENDER_WORKERS", "0")
+    with FigureRenderer() as renderer:
+        pending = renderer.submit(plain())
+        assert not pending.in_worker and pending.done() and renderer.workers == 0
+        assert pending.result().png == png(plain())
+        assert pending.result().layout is None
+
+
+def test_a_figure_that_cannot_be_pickled_is_rendered_here():
+    figure = plain()
+    figure.unpicklable = lambda: None  # a local function: pickle refuses it
+    with pytest.raises((pickle.PicklingError, AttributeError, TypeError)):
+        pickle.dumps(figure)
+    with FigureRenderer() as renderer:
+        pending = renderer.submit(figure)
+        assert not pending.in_worker
+        assert pending.result().png == png(plain())
+
+
+def test_a_pool_that_cannot_start_renders_here(monkeypatch):
+    def no_pool(*args, **kwargs):
+        raise OSError("no semaphores here")
+
+    monkeypatch.setattr(render, "ProcessPoolExecutor", no_pool)
+    with FigureRenderer() as renderer:
+        assert renderer.workers == 0
+        pending = renderer.submit(plain())
+        assert not pending.in_worker and pending.result().png == png(plain())
+
+
+class RebuiltAsError:
+    """Pickles, but unpickling it raises (``int("...")``): a task the worker fails."""
+
+    def __reduce__(self):
+        return (int, ("not rebuilt in the worker",))
+
+
+def test_a_worker_failure_renders_here(worker):
+    figure = plain()
+    figure.poison = RebuiltAsError()
+    pending = worker.submit(figure)
+    assert pending.in_worker
+    rendering = pending.result()  # the worker raised ValueError; rendered here instead
+    assert rendering.png == png(plain()) and rendering.layout is None
+    assert worker.workers == 1  # and the worker is still there for the next figures
+    assert worker.submit(plain()).result().layout is not None
+
+
+def test_a_closed_renderer_renders_here():
+    renderer = FigureRenderer()
+    renderer.close()
+    pending = renderer.submit(plain())
+    assert not pending.in_worker and pending.result().png == png(plain())
+
+
+def test_a_figure_that_cannot_be_drawn_raises_at_its_result(monkeypatch):
+    monkeypatch.setenv("WPTSKIN_RENDER_WORKERS", "0")
+    figure = plain()
+
+    def failing(*args, **kwargs):
+        raise OSError("no renderer")
+
+    monkeypatch.setattr(figure, "savefig", failing)
+    with FigureRenderer() as renderer:
+        pending = renderer.submit(figure)
+        with pytest.raises(OSError, match="no renderer"):
+            pending.result()
+
+
+def test_one_worker_by_default_if_it_forks_on_two_cores(monkeypatch):
+    monkeypatch.delenv("WPTSKIN_RENDER_WORKERS")
+    monkeypatch.setattr(render, "_forks", lambda: True)
+    monkeypatch.setattr(render, "_cores", lambda: 2)
+    assert render_workers() == 1
+    monkeypatch.setattr(render, "_cores", lambda: 1)
+    assert render_workers() == 0
+    monkeypatch.setattr(render, "_cores", lambda: 2)
+    monkeypatch.setattr(render, "_forks", lambda: False)  # a thread runs: no fork
+    assert render_workers() == 0
+    monkeypatch.setenv("WPTSKIN_RENDER_WORKERS", " 1 ")
+    assert render_workers() == 1
+
+
+@pytest.mark.parametrize("value", ["-1", "two", "1.5"])
+def test_bad_worker_counts_are_refused(monkeypatch, value):
+    monkeypatch.setenv("WPTSKIN_RENDER_WORKERS", value)
+    with pytest.raises(InputError, match=r"^`WPTSKIN_RENDER_WORKERS` must be a whole number "
+                                         r"of at least 0; got '.*'\.$"):
+        FigureRenderer()
+    with pytest.raises(InputError, match="`workers` must be a whole number"):
+        render_workers(-2)
+    assert render_workers(0) == 0
+
+
+# --- the report's files ----------------------------------------------------------------------
+
+def report(figures):
+    return Document("Render test", "worker", [
+        Section("Figures", [FigureItem(f"figure {i}", fig, "a caption")
+                            for i, fig in enumerate(figures)]),
+        Section("Text", [TextItem("Some text between the figures.")]),
+    ], {"wptskin": "test"})
+
+
+def files(folder):
+    return {p.name: p.read_bytes() for p in sorted(folder.iterdir())}
+
+
+def test_write_report_files_are_the_same_with_and_without_the_worker(tmp_path, monkeypatch,
+                                                                     layouts_run, worker):
+    monkeypatch.setenv("WPTSKIN_RENDER_WORKERS", "0")
+    write_report(report([make() for make in FIGURES]), tmp_path / "here")
+    assert layouts_run["n"] > 0
+    monkeypatch.setenv("WPTSKIN_RENDER_WORKERS", "1")
+    layouts_run["n"] = 0
+    write_report(report([make() for make in FIGURES]), tmp_path / "worker")
+    assert layouts_run["n"] == 0  # the PNGs and layouts came from the worker
+    # figures submitted early, to a renderer the caller keeps
+    figures = [make() for make in FIGURES]
+    pending = [worker.submit(fig) for fig in figures]
+    write_report(report(figures), tmp_path / "early", renderer=worker)
+    assert all(p.in_worker and p.done() for p in pending)
+    assert files(tmp_path / "here") == files(tmp_path / "worker") == files(tmp_path / "early")
+    assert len(files(tmp_path / "here")) == 2

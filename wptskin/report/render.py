@@ -1,0 +1,462 @@
+"""The report's figures drawn: as PNG bytes, into a PDF page, and in a worker process.
+
+A report shows each figure twice: as a PNG in the HTML page and as vector graphics in
+the PDF. :class:`FigureRenderer` renders the PNGs in one worker process, so that the
+caller can draw the PDF (or compute the next section) meanwhile; the worker also works
+out each figure's layout as the PDF will draw it, so that the PDF's drawing need not.
+
+- :func:`png` draws a figure as PNG bytes, in this process.
+- :class:`FigureRenderer` renders submitted figures in a worker process
+  (:func:`wptskin.sweep.run.pool_context`): :meth:`~FigureRenderer.submit` a figure as
+  soon as it is finished, take :meth:`PendingRendering.result` when it is needed. It
+  falls back to this process when the pool cannot start, when a figure cannot be
+  pickled, or when ``WPTSKIN_RENDER_WORKERS=0``; the bytes are the same either way.
+- :func:`draw_pdf` draws a figure into the current page of a matplotlib ``PdfFile``, with
+  the layout a :class:`Rendering` carries when there is one.
+
+Examples
+--------
+>>> from matplotlib.figure import Figure
+>>> fig = Figure(figsize=(2, 1))
+>>> _ = fig.add_subplot().plot([0, 1], [1, 0])
+>>> with FigureRenderer(workers=0) as renderer:
+...     pending = renderer.submit(fig)
+...     data = pending.result().png
+>>> data.startswith(bytes([0x89]) + b"PNG")
+True
+"""
+
+from __future__ import annotations
+
+import io
+import logging
+import os
+import pickle
+import signal
+import warnings
+from collections.abc import Callable, Iterator
+from concurrent.futures import Future, ProcessPoolExecutor
+from contextlib import contextmanager
+from dataclasses import dataclass
+
+import numpy as np
+from matplotlib.backends.backend_mixed import MixedModeRenderer
+from matplotlib.backends.backend_pdf import PdfFile, RendererPdf
+from matplotlib.figure import Figure
+from matplotlib.layout_engine import ConstrainedLayoutEngine
+
+from wptskin.errors import InputError
+
+__all__ = ["HTML_DPI", "PDF_DPI", "png", "Rendering", "PdfLayout", "pdf_layout",
+           "frozen_layout", "draw_pdf", "FigureRenderer", "PendingRendering",
+           "render_workers"]
+
+logger = logging.getLogger(__name__)
+
+HTML_DPI = 110
+"""Resolution of the PNG figures embedded in the HTML page [dots per inch]."""
+
+PDF_DPI = 72
+"""Resolution at which figures are drawn into a PDF: one unit a point."""
+
+#: The environment variable that sets how many worker processes render PNGs (0: none,
+#: render in this process).
+WORKERS_VARIABLE = "WPTSKIN_RENDER_WORKERS"
+
+# The figure-level texts that constrained layout places (matplotlib's attribute names).
+_SUPER_TEXTS = ("_suptitle", "_supxlabel", "_supylabel")
+
+
+def png(figure: Figure, dpi: float = HTML_DPI) -> bytes:
+    """The figure as PNG bytes, drawn in this process.
+
+    Parameters
+    ----------
+    figure : matplotlib.figure.Figure
+        The figure; drawn as it is (its layout engine runs).
+    dpi : float, optional
+        Resolution [dots per inch].
+
+    Returns
+    -------
+    bytes
+        The PNG file's contents.
+    """
+    buf = io.BytesIO()
+    figure.savefig(buf, format="png", dpi=dpi)
+    return buf.getvalue()
+
+
+# --- layouts -----------------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class PdfLayout:
+    """The placement constrained layout gives a figure's parts, to draw it without it.
+
+    Attributes
+    ----------
+    axes : tuple
+        For each of the figure's axes, in ``figure.axes`` order, its active and original
+        positions as ``((x0, y0), (x1, y1))`` in figure coordinates [1].
+    texts : tuple
+        For the suptitle, supxlabel and supylabel, ``((x, y), verticalalignment)`` or
+        None where the figure has none.
+    """
+
+    axes: tuple
+    texts: tuple
+
+    def fits(self, figure: Figure) -> bool:
+        """Whether this layout has a place for each of the figure's axes and texts."""
+        return (len(self.axes) == len(figure.axes)
+                and all((getattr(figure, name) is None) == (text is None)
+                        for name, text in zip(_SUPER_TEXTS, self.texts, strict=True)))
+
+
+def _freezable(figure: Figure) -> bool:
+    """Whether :class:`PdfLayout` holds all that the figure's layout engine sets."""
+    return isinstance(figure.get_layout_engine(), ConstrainedLayoutEngine) and not figure.subfigs
+
+
+def _needs_layout(figure: Figure) -> bool:
+    """Whether drawing the figure runs a layout engine (``Figure.draw`` runs it then)."""
+    return figure.get_layout_engine() is not None and bool(figure.axes)
+
+
+def pdf_layout(figure: Figure) -> PdfLayout | None:
+    """Lay the figure out as its PDF drawing would, and return the placement.
+
+    The PDF draws at :data:`PDF_DPI`; constrained layout measures text at the figure's
+    dpi, so this layout differs slightly from the PNG's (by up to about 1 % of the
+    figure's size): it is computed here as ``Figure.draw`` would compute it at that dpi,
+    from the figure's current state.
+
+    Parameters
+    ----------
+    figure : matplotlib.figure.Figure
+        The figure (its positions are changed, as a draw would change them).
+
+    Returns
+    -------
+    PdfLayout or None
+        None when the figure has no layout to run, or one that :class:`PdfLayout`
+        cannot hold (not constrained layout, or subfigures).
+    """
+    if not _needs_layout(figure) or not _freezable(figure):
+        return None
+    dpi = figure.dpi
+    figure.dpi = PDF_DPI
+    try:
+        figure.get_layout_engine().execute(figure)
+    except ValueError:
+        pass  # as Figure.draw: the draw goes on with the positions as they are
+    finally:
+        figure.dpi = dpi
+    axes = tuple((_points(ax._position), _points(ax._originalPosition))
+                 for ax in figure.axes)
+    texts = tuple(None if (text := getattr(figure, name)) is None
+                  else (tuple(text.get_position()), text.get_verticalalignment())
+                  for name in _SUPER_TEXTS)
+    return PdfLayout(axes, texts)
+
+
+def _points(bbox) -> tuple:
+    return tuple(tuple(float(v) for v in row) for row in bbox.get_points())
+
+
+@contextmanager
+def frozen_layout(figure: Figure, layout: PdfLayout | None) -> Iterator[None]:
+    """Place the figure's parts as ``layout`` says and draw it without its layout engine.
+
+    Inside the block the figure has no layout engine (a draw keeps the placement); on
+    leaving it the figure has its engine back. With ``layout`` None, or one that does not
+    fit the figure, nothing is changed.
+    """
+    if layout is None or not _freezable(figure) or not layout.fits(figure):
+        yield
+        return
+    for ax, (active, original) in zip(figure.axes, layout.axes, strict=True):
+        ax._position.set_points(np.array(active))
+        ax._originalPosition.set_points(np.array(original))
+        if hasattr(ax, "_colorbar_info"):
+            ax.set_transform(figure.transSubfigure)  # as constrained layout does
+    for name, text in zip(_SUPER_TEXTS, layout.texts, strict=True):
+        if text is not None:
+            getattr(figure, name).set_position(text[0])
+            getattr(figure, name).set_verticalalignment(text[1])
+    engine = figure.get_layout_engine()
+    figure.set_layout_engine("none")
+    try:
+        yield
+    finally:
+        figure.set_layout_engine(engine)
+
+
+def draw_pdf(file: PdfFile, figure: Figure, layout: PdfLayout | None = None,
+             then: Callable[[RendererPdf], None] | None = None) -> None:
+    """Draw a figure into the current page of a PDF, at :data:`PDF_DPI`.
+
+    The PDF backend clips every unfilled path to the file's page size [in], so that is
+    set to the figure's own size while it is drawn: a figure wider than the page, drawn
+    scaled down, would otherwise lose the lines right of the page's width.
+
+    Parameters
+    ----------
+    file : matplotlib.backends.backend_pdf.PdfFile
+        The file, with a page open.
+    figure : matplotlib.figure.Figure
+        The figure; its dpi is restored afterwards.
+    layout : PdfLayout or None, optional
+        The figure's layout at :data:`PDF_DPI` (:func:`pdf_layout`), so that the draw need
+        not run the layout engine; None runs it.
+    then : callable, optional
+        Called with the PDF renderer after the figure is drawn, to draw more on top.
+    """
+    dpi, page = figure.dpi, (file.width, file.height)
+    figure.dpi = PDF_DPI
+    try:
+        width, height = figure.get_size_inches()
+        file.width, file.height = width, height
+        vector = RendererPdf(file, dpi, height, width)
+        renderer = MixedModeRenderer(figure, width, height, dpi, vector)
+        with frozen_layout(figure, layout):
+            figure.draw(renderer)
+        if then is not None:
+            then(vector)
+        renderer.finalize()
+    finally:
+        figure.dpi = dpi
+        file.width, file.height = page
+
+
+# --- the worker --------------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class Rendering:
+    """What rendering a figure gives.
+
+    Attributes
+    ----------
+    png : bytes
+        The PNG file's contents.
+    layout : PdfLayout or None
+        The figure's layout as its PDF drawing would compute it after the PNG was drawn
+        (:func:`pdf_layout`), when it was rendered in a worker; None when it was rendered
+        in this process (the figure itself then carries the state the PDF needs).
+    """
+
+    png: bytes
+    layout: PdfLayout | None = None
+
+
+def _ignore_interrupts() -> None:
+    """The worker leaves Ctrl-C to the caller, which stops it (:meth:`FigureRenderer.close`)."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+
+
+def _render_pickled(data: bytes, dpi: float, layout: bool) -> tuple[Rendering, list]:
+    """The worker's task: a pickled figure's PNG and PDF layout, and the warnings raised."""
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        figure = pickle.loads(data)
+        image = png(figure, dpi)
+        placed = pdf_layout(figure) if layout else None
+    return Rendering(image, placed), [(w.category, str(w.message)) for w in caught]
+
+
+def render_workers(workers: int | None = None) -> int:
+    """How many processes render PNGs.
+
+    ``workers`` if given, else ``WPTSKIN_RENDER_WORKERS`` if set, else 1 where this
+    process may run on two cores or more and can start the worker by ``fork`` (it runs
+    one thread: :func:`wptskin.sweep.run.pool_context`), and 0 (render here) otherwise:
+    on one core a worker only adds the cost of sending it the figures, and one started
+    by ``forkserver`` or ``spawn`` imports matplotlib first (a second or more).
+
+    Raises
+    ------
+    InputError
+        If the number is not a whole number of at least 0.
+    """
+    if workers is None:
+        name, value = WORKERS_VARIABLE, os.environ.get(WORKERS_VARIABLE, "").strip()
+        if not value:
+            return int(_cores() > 1 and _forks())
+        try:
+            count = int(value)
+        except ValueError:
+            count = -1
+    else:
+        name, value = "workers", workers
+        count = workers if isinstance(workers, int) and not isinstance(workers, bool) else -1
+    if count < 0:
+        raise InputError(f"`{name}` must be a whole number of at least 0; got {value!r}.")
+    return count
+
+
+def _cores() -> int:
+    """The CPU cores this process may run on."""
+    try:
+        return len(os.sched_getaffinity(0))
+    except AttributeError:  # not on Linux
+        return os.cpu_count() or 1
+
+
+def _forks() -> bool:
+    """Whether a worker would be started by ``fork`` (at once, with this process's modules)."""
+    from wptskin.sweep.run import pool_context
+
+    return pool_context().get_start_method() == "fork"
+
+
+class PendingRendering:
+    """A figure's rendering, under way in the worker or done: take it with :meth:`result`.
+
+    If the worker fails (or stopped), :meth:`result` renders the figure in this process
+    instead, so that a result is the same whichever process made it; an error of that
+    rendering is raised.
+    """
+
+    def __init__(self, figure: Figure, dpi: float, future: Future | None = None):
+        self._figure, self._dpi, self._future = figure, dpi, future
+        self._sent = future is not None
+        self._result: Rendering | None = None
+        self._error: BaseException | None = None
+        if future is None:
+            self._render_here()
+
+    def _render_here(self) -> None:
+        try:
+            self._result = Rendering(png(self._figure, self._dpi))
+        except Exception as err:  # noqa: BLE001 - raised by result(), where it is wanted
+            self._error = err
+
+    @property
+    def in_worker(self) -> bool:
+        """Whether the figure was sent to the worker process."""
+        return self._sent
+
+    def done(self) -> bool:
+        """Whether :meth:`result` would return (or raise) at once."""
+        return self._future is None or self._future.done()
+
+    def result(self) -> Rendering:
+        """The rendering, waiting for the worker if it is not done yet."""
+        if self._future is not None:
+            future, self._future = self._future, None
+            try:
+                self._result, caught = future.result()
+            except Exception:  # noqa: BLE001 - the worker's fault: render it here instead
+                logger.debug("rendering a figure in the worker failed; rendering it here",
+                             exc_info=True)
+                self._render_here()
+            else:
+                for category, message in caught:
+                    warnings.warn(message, category, stacklevel=2)
+        if self._error is not None:
+            raise self._error
+        return self._result
+
+
+class FigureRenderer:
+    """Renders figures as PNG (and their PDF layout) in a worker process.
+
+    Submit each figure once it is finished (it must not change afterwards: the worker
+    renders it as it was when submitted); each :class:`PendingRendering` gives the PNG
+    bytes and the layout its PDF drawing needs. Use it as a context manager, which
+    stops the worker on leaving.
+
+    Parameters
+    ----------
+    dpi : float, optional
+        The PNGs' resolution [dots per inch].
+    pdf_layout : bool, optional
+        Whether the worker also lays each figure out for the PDF (:func:`pdf_layout`).
+    workers : int or None, optional
+        Worker processes (:func:`render_workers`): None reads ``WPTSKIN_RENDER_WORKERS``
+        (default 1 where it starts at once, else 0); 0 renders in this process, at
+        :meth:`submit`.
+
+    Notes
+    -----
+    The worker starts from :func:`wptskin.sweep.run.pool_context` (``fork`` when this
+    process runs one thread, else ``forkserver`` or ``spawn``). A figure goes to it
+    pickled (about 10 ms for one of the report's); the PNG bytes are identical to
+    :func:`png` in this process. Figures are rendered here instead, at :meth:`submit`,
+    when the pool cannot start or has failed, when a figure cannot be pickled, and when
+    a figure's layout engine is not one whose placement :class:`PdfLayout` can carry
+    (so that the PDF is the same as when both are drawn here).
+    """
+
+    def __init__(self, dpi: float = HTML_DPI, *, pdf_layout: bool = True,
+                 workers: int | None = None):
+        self.dpi = dpi
+        self.pdf_layout = pdf_layout
+        self._pending: dict[int, tuple[Figure, PendingRendering]] = {}
+        self._executor: ProcessPoolExecutor | None = None
+        count = render_workers(workers)
+        if count:
+            from wptskin.sweep.run import pool_context
+
+            try:
+                self._executor = ProcessPoolExecutor(max_workers=count,
+                                                     mp_context=pool_context(),
+                                                     initializer=_ignore_interrupts)
+            except (OSError, ImportError, NotImplementedError, ValueError) as err:
+                logger.debug("no worker process for figures (%s); rendering them here", err)
+
+    @property
+    def workers(self) -> int:
+        """Whether figures still go to a worker process (1) or are rendered here (0)."""
+        return int(self._executor is not None)
+
+    def submit(self, figure: Figure) -> PendingRendering:
+        """Start rendering a figure (once: a figure submitted before gives the same).
+
+        Parameters
+        ----------
+        figure : matplotlib.figure.Figure
+            A finished figure.
+
+        Returns
+        -------
+        PendingRendering
+        """
+        key = id(figure)
+        if key in self._pending and self._pending[key][0] is figure:
+            return self._pending[key][1]
+        pending = PendingRendering(figure, self.dpi, self._send(figure))
+        self._pending[key] = (figure, pending)  # the figure kept: its id stays its own
+        return pending
+
+    def _send(self, figure: Figure) -> Future | None:
+        """The figure sent to the worker, or None to render it here."""
+        if self._executor is None or (_needs_layout(figure) and not _freezable(figure)):
+            return None
+        try:
+            data = pickle.dumps(figure, protocol=pickle.HIGHEST_PROTOCOL)
+        except Exception as err:  # noqa: BLE001 - any pickling failure: render it here
+            logger.debug("figure cannot be pickled (%s); rendering it here", err)
+            return None
+        try:
+            return self._executor.submit(_render_pickled, data, self.dpi, self.pdf_layout)
+        except (OSError, RuntimeError) as err:  # cannot fork, broken or shut down
+            logger.debug("worker process unavailable (%s); rendering figures here", err)
+            self.close(wait=False)
+            return None
+
+    def close(self, wait: bool = True) -> None:
+        """Stop the worker (waiting for its current figure unless ``wait`` is false).
+
+        Renderings not started yet are cancelled; their :meth:`PendingRendering.result`
+        renders them in this process. Figures submitted afterwards are rendered here.
+        """
+        executor, self._executor = self._executor, None
+        if executor is not None:
+            executor.shutdown(wait=wait, cancel_futures=True)
+
+    def __enter__(self) -> FigureRenderer:
+        return self
+
+    def __exit__(self, kind, value, traceback) -> None:
+        self.close(wait=kind is None)
