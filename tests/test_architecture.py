@@ -46,7 +46,7 @@ ALLOWED = {
             "synthetic", "power", "power_gait", "power_spice", "sweep", "studies",
             "optimise"},
 }
-LEAVES = {"units", "errors", "_validate", "constants", "_display", "_progress", "_cache",
+LEAVES = {"units", "errors", "_validate", "constants", "_display", "_progress", "_cache", "_pool",
           "__init__"}
 # Modules that belong to another module's layer.
 MEMBERS = {"specs": "design", "measures": "link", "geometry_fit": "calibrate"}

@@ -66,11 +66,46 @@ def test_a_large_metal_mesh_shows_its_assembly(monkeypatch, terminal):
     assert np.array_equal(metal.branch_inductance(body.segments, 0.2 * body.widths), full)
 
 
-def test_the_first_run_is_announced_until_numba_has_cached_the_kernels(tmp_path):
-    from wptskin.em.kernel_cache import KERNEL_MODULES, kernels_cached
+def test_the_first_run_compiles_the_kernels_ahead_with_a_bar(monkeypatch, terminal, tmp_path,
+                                                              kanada_path):
+    import wptskin.em.kernel_cache as kernel_cache
 
-    assert not kernels_cached([tmp_path])  # an empty cache: the first run compiles
-    (tmp_path / f"{KERNEL_MODULES[0]}.f-10.py311.nbi").write_bytes(b"")
-    assert not kernels_cached([tmp_path])  # one module of two
-    (tmp_path / f"{KERNEL_MODULES[1]}.g-20.py311.nbi").write_bytes(b"")
-    assert kernels_cached([tmp_path, tmp_path / "missing"])
+    ran = []
+    monkeypatch.setenv("NUMBA_CACHE_DIR", str(tmp_path))  # the note goes beside it
+    monkeypatch.setattr(kernel_cache, "GROUPS", {"a": lambda: ran.append("a"),
+                                                 "b": lambda: ran.append("b")})
+    assert not kernel_cache.kernels_cached()
+    shown = terminal()
+    import wptskin._pool
+
+    monkeypatch.setattr(wptskin._pool, "pool_context", lambda preload=(): _no_processes())
+    assert main(["link", str(kanada_path)]) == 0
+    assert sorted(ran) == ["a", "b"] and kernel_cache.kernels_cached()
+    assert "compiling the inductance kernels" in shown.getvalue()
+    assert "compiling kernels (first run)" in shown.getvalue()
+    assert main(["link", str(kanada_path)]) == 0 and len(ran) == 2  # noted: not again
+    (tmp_path / "wptskin-kernels.json").write_text('{"stamp": "other source"}')
+    assert not kernel_cache.kernels_cached()  # the kernels' source changed
+    assert main(["check", str(kanada_path)]) == 0 and len(ran) == 2  # check needs none
+
+
+def _no_processes():
+    raise OSError("no processes in this sandbox")
+
+
+def test_the_kernels_compile_in_worker_processes(tmp_path, root):
+    # A new process with a new numba cache, as on a fresh install: the two groups
+    # compile in two workers, numba writes both modules' kernels, and the note says so.
+    import os
+    import subprocess
+
+    from wptskin.em.kernel_cache import KERNEL_MODULES
+
+    env = {**os.environ, "NUMBA_CACHE_DIR": str(tmp_path)}
+    code = ("from wptskin.em.kernel_cache import compile_kernels, kernels_cached; "
+            "compile_kernels(progress=False); print(kernels_cached())")
+    done = subprocess.run([sys.executable, "-c", code], env=env, cwd=root,
+                          capture_output=True, text=True, check=True)
+    assert done.stdout.strip() == "True"
+    written = {p.name.split(".")[0] for p in tmp_path.rglob("*.nbi")}
+    assert set(KERNEL_MODULES) <= written

@@ -882,6 +882,10 @@ def _parser() -> argparse.ArgumentParser:
     return parser
 
 
+#: Commands that compute no inductance (no kernels compiled ahead for them).
+_NO_KERNELS = {"check", "geometry", "cache"}
+
+
 def main(argv: list[str] | None = None) -> int:
     """Run the command line; return the exit code."""
     parser = _parser()
@@ -889,12 +893,14 @@ def main(argv: list[str] | None = None) -> int:
     from wptskin._progress import quiet
 
     silent = args.quiet_all or getattr(args, "quiet", False)
-    if not silent and sys.stderr.isatty():
-        from wptskin.em.kernel_cache import kernels_cached
+    if args.command not in _NO_KERNELS:
+        from wptskin.em.kernel_cache import compile_kernels, kernels_cached
 
-        if not kernels_cached():
-            print("wptskin: compiling the inductance kernels for this machine (once, about "
-                  "15 s; numba caches them for every later run)", file=sys.stderr)
+        if not kernels_cached():  # a first run: compile ahead, both groups at once
+            if not silent and sys.stderr.isatty():
+                print("wptskin: compiling the inductance kernels for this machine (once, a "
+                      "few seconds; numba keeps them for every later run)", file=sys.stderr)
+            compile_kernels(progress=not silent)
     try:
         with quiet(silent):
             result = args.run(args)

@@ -35,12 +35,9 @@ from __future__ import annotations
 import dataclasses
 import hashlib
 import json
-import multiprocessing
 import os
 import pickle
 import re
-import sys
-import threading
 import warnings
 from collections.abc import Iterator
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
@@ -51,6 +48,7 @@ import xarray as xr
 
 import wptskin
 from wptskin import _validate
+from wptskin._pool import pool_context
 from wptskin._progress import progress as progress_bar
 from wptskin.design import Design
 from wptskin.errors import FileFormatError, InputError, WptskinError, WptskinWarning
@@ -255,25 +253,6 @@ def _read_case(path: Path) -> dict:
 
 # ---------------------------------------------------------------------------------------
 # execution
-
-
-def pool_context():
-    """The start method of the pool's processes.
-
-    ``fork`` where it is safe and available (Linux, this process running one thread):
-    the workers inherit the imported modules and compiled kernels, so they start at once.
-    Otherwise ``forkserver`` (workers forked from a server that has imported wptskin) or
-    ``spawn``; these re-import the main module in each worker, so a script must guard
-    its top level with ``if __name__ == "__main__":``.
-    """
-    methods = multiprocessing.get_all_start_methods()
-    if "fork" in methods and sys.platform.startswith("linux") and threading.active_count() == 1:
-        return multiprocessing.get_context("fork")
-    if "forkserver" in methods:
-        context = multiprocessing.get_context("forkserver")
-        context.set_forkserver_preload(["wptskin.sweep.run"])
-        return context
-    return multiprocessing.get_context("spawn")
 
 
 def _serial(design, cases, indices, evaluate, outputs) -> Iterator[tuple[int, dict]]:
