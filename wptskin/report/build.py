@@ -539,7 +539,7 @@ def section(design: Design, name: str) -> Section:
 
 
 def build_document(design: Design, progress: bool = True, calibration=(), sections=None,
-                   skip=(), workers: int | None = None):
+                   skip=(), workers: int | None = None, renderer=None):
     """Run the studies of ``design`` and collect the report.
 
     Warnings raised by the studies are collected and listed in the report's last section
@@ -559,6 +559,10 @@ def build_document(design: Design, progress: bool = True, calibration=(), sectio
         Which sections to build (:func:`section_names`).
     workers : int or None, optional
         Processes for the optimisation section (None: one).
+    renderer : FigureRenderer or None, optional
+        Each section's figures are submitted to it as the section is done, so that they
+        are drawn in its worker while the next sections compute
+        (:class:`~wptskin.report.render.FigureRenderer`).
 
     Returns
     -------
@@ -569,7 +573,7 @@ def build_document(design: Design, progress: bool = True, calibration=(), sectio
     names = section_names(sections, skip)
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
-        document, outcomes = _build(design, progress, calibration, names, workers)
+        document, outcomes = _build(design, progress, calibration, names, workers, renderer)
     messages = list(dict.fromkeys(str(w.message) for w in caught))
     if messages:
         document.sections[-1].items.append(TextItem("Warnings raised while computing:\n\n"
@@ -577,7 +581,7 @@ def build_document(design: Design, progress: bool = True, calibration=(), sectio
     return document, outcomes
 
 
-def _build(design: Design, progress: bool, calibration, names, workers):
+def _build(design: Design, progress: bool, calibration, names, workers, renderer):
     """The sections of the report, in order (arguments as :func:`build_document`)."""
     from wptskin._progress import progress as progress_bar
 
@@ -587,6 +591,10 @@ def _build(design: Design, progress: bool, calibration, names, workers):
     for name in bar:
         bar.set_postfix_str(name)
         built.append(_run_section(memo, name))
+        if renderer is not None:  # drawn in the worker while the next sections compute
+            for item in built[-1][0].items:
+                if isinstance(item, FigureItem):
+                    renderer.submit(item.figure)
     sections = [part for part, _ in built]
     sections.append(_assumptions(memo, calibration))
     provenance = {**_versions(), "design file": str(design.source),
@@ -609,6 +617,9 @@ def write_design_report(design: Design, directory, pdf: bool = True, progress: b
     (list of pathlib.Path, list of SectionOutcome)
         The files written and how each section went.
     """
-    document, outcomes = build_document(design, progress, calibration, sections, skip,
-                                        workers)
-    return write_report(document, directory, pdf=pdf), outcomes
+    from wptskin.report.render import FigureRenderer
+
+    with FigureRenderer(pdf_layout=pdf) as renderer:
+        document, outcomes = build_document(design, progress, calibration, sections, skip,
+                                            workers, renderer)
+        return write_report(document, directory, pdf=pdf, renderer=renderer), outcomes
