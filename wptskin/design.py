@@ -18,6 +18,7 @@ take the filaments it returns.
 from __future__ import annotations
 
 import dataclasses
+import hashlib
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -31,7 +32,7 @@ from wptskin.geometry.placement import PLACEMENTS, SIDES, conform, place_rigid, 
 from wptskin.specs import STUDY_NAMES, Reference, StudyOptions
 
 __all__ = ["Winding", "JointUnit", "Tuning", "Calibration", "DriveLoop", "Metal", "Design",
-           "COMPENSATIONS", "METAL_KINDS"]
+           "COMPENSATIONS", "METAL_KINDS", "design_digest"]
 
 #: The kinds of conducting object a design can hold.
 METAL_KINDS = ("box", "plate", "pipe")
@@ -823,3 +824,21 @@ class Design:
             placed.append(place_rigid(loop, backbone, self.drive_loop.position,
                                       height=self.drive_loop.distance, **common))
         return placed
+
+
+def design_digest(design: Design) -> str:
+    """A SHA-256 (hex) of a design's contents, whatever file it was read from.
+
+    Parameters
+    ----------
+    design : Design
+        The design.
+
+    Returns
+    -------
+    str
+        The hash of ``repr`` of the design with ``source`` cleared: two designs with the
+        same values (bit for bit) have the same digest.
+    """
+    text = repr(dataclasses.replace(design, source=None))
+    return hashlib.sha256(text.encode("utf-8")).hexdigest()

@@ -19,7 +19,6 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.stats import qmc
 
 from wptskin.errors import InputError
 from wptskin.optimise.run import Problem, _check_problem, _Runner, _seed
@@ -158,6 +157,8 @@ def pareto_front(problem: Problem, objective_b: str | Callable, n: int = 64, see
                                  objective_options=())
     d = len(problem.names)
     m = int(np.ceil(np.log2(n)))
+    from scipy.stats import qmc  # scipy.stats takes 0.4 s to import: only for a front
+
     unit = qmc.Sobol(d, scramble=True, rng=seed).random_base2(m)[:n]
     lows = np.array([lo for lo, _ in problem.bounds])
     highs = np.array([hi for _, hi in problem.bounds])

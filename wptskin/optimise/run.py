@@ -57,14 +57,14 @@ from scipy.optimize import differential_evolution, minimize
 
 import wptskin
 from wptskin import _validate
+from wptskin._pool import pool_context
 from wptskin._progress import progress as progress_bar
-from wptskin.design import Design
+from wptskin.design import Design, design_digest
 from wptskin.errors import FileFormatError, InputError, WptskinError
 from wptskin.iotools._atomic import atomic_path
 from wptskin.optimise.constraints import CONSTRAINTS
 from wptskin.optimise.objectives import COSTS, OBJECTIVES
 from wptskin.sweep.parameters import apply_parameters, check_parameters
-from wptskin.sweep.run import design_digest, pool_context
 
 __all__ = ["Problem", "Evaluation", "OptimisationResult", "evaluate", "optimise",
            "sensitivity", "METHODS", "LOCAL_METHODS"]

@@ -16,19 +16,13 @@ Typical use::
 - :mod:`~wptskin.sweep.run`: :func:`run_sweep`, :func:`save_sweep`, :func:`load_sweep`.
 """
 
-from wptskin.sweep.evaluate import OUTPUT_INFO, OUTPUTS, evaluate_design
-from wptskin.sweep.grid import Grid, cartesian, read_sweep, zipped
-from wptskin.sweep.parameters import (
-    PARAMETERS,
-    Parameter,
-    apply_parameters,
-    check_parameters,
-    parameter_dimension,
-    parameters_for,
-)
-from wptskin.sweep.run import design_digest, load_sweep, run_sweep, save_sweep
+import lazy_loader
 
-__all__ = ["Parameter", "PARAMETERS", "parameters_for", "parameter_dimension",
-           "apply_parameters", "check_parameters", "Grid", "cartesian", "zipped",
-           "read_sweep", "OUTPUTS", "OUTPUT_INFO", "evaluate_design", "run_sweep",
-           "save_sweep", "load_sweep", "design_digest"]
+# Submodules load on first use: the parameters (for the optimiser) without xarray.
+__getattr__, __dir__, __all__ = lazy_loader.attach(__name__, submod_attrs={
+    "parameters": ["PARAMETERS", "Parameter", "apply_parameters", "check_parameters",
+                   "parameter_dimension", "parameters_for"],
+    "grid": ["Grid", "cartesian", "read_sweep", "zipped"],
+    "evaluate": ["OUTPUT_INFO", "OUTPUTS", "evaluate_design"],
+    "run": ["design_digest", "load_sweep", "run_sweep", "save_sweep"],
+})

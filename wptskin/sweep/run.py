@@ -32,8 +32,6 @@ made for another sweep is refused.
 
 from __future__ import annotations
 
-import dataclasses
-import hashlib
 import json
 import os
 import pickle
@@ -50,7 +48,7 @@ import wptskin
 from wptskin import _validate
 from wptskin._pool import pool_context
 from wptskin._progress import progress as progress_bar
-from wptskin.design import Design
+from wptskin.design import Design, design_digest
 from wptskin.errors import FileFormatError, InputError, WptskinError, WptskinWarning
 from wptskin.iotools import read_design
 from wptskin.iotools._atomic import atomic_path
@@ -71,24 +69,6 @@ ERROR = "error"
 _FORMAT = "wptskin-sweep-checkpoint"
 _FORMAT_VERSION = 1
 _CASE = re.compile(r"^case-(\d{6,})\.npz$")
-
-
-def design_digest(design: Design) -> str:
-    """A SHA-256 (hex) of a design's contents, whatever file it was read from.
-
-    Parameters
-    ----------
-    design : Design
-        The design.
-
-    Returns
-    -------
-    str
-        The hash of ``repr`` of the design with ``source`` cleared: two designs with the
-        same values (bit for bit) have the same digest.
-    """
-    text = repr(dataclasses.replace(design, source=None))
-    return hashlib.sha256(text.encode("utf-8")).hexdigest()
 
 
 def _design_sha256(design: Design) -> str:
