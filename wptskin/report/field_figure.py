@@ -71,8 +71,10 @@ def field_figure(design: Design, current: float = 1.0, resolution: int = 121) ->
     xs, ys2, b2 = maps["rx_plane"]
     lo = max(min(b1.min(), b2.min()), 1e-3 * max(b1.max(), b2.max())) * 1e6
     norm = LogNorm(vmin=lo, vmax=max(b1.max(), b2.max()) * 1e6)
+    # The colour maps are images inside a vector PDF (thousands of quads drawn one by
+    # one cost a second and make a slow page); lines, markers and text stay vectors.
     mesh = ax1.pcolormesh(100 * ys, 100 * zs, 1e6 * b1, norm=norm, cmap="viridis",
-                          shading="auto")
+                          shading="auto", rasterized=True)
     ax1.streamplot(100 * ys, 100 * zs, vec[..., 1], vec[..., 2], color="white",
                    linewidth=0.5, density=1.2, arrowsize=0.6)
     x0 = design.units[0].position - design.body_length / 2
@@ -85,7 +87,7 @@ def field_figure(design: Design, current: float = 1.0, resolution: int = 121) ->
     ax1.set_title(f"(a) |B| in the section through {design.units[0].name} (TX wires orange, "
                   "RX wires white)", loc="left", fontsize=10)
     ax2.pcolormesh(100 * xs, 100 * ys2, 1e6 * b2, norm=norm, cmap="viridis",
-                   shading="auto")
+                   shading="auto", rasterized=True)
     for f in (c for c, role in zip(coils, design.roles, strict=True) if role == "rx"):
         pts = 100 * f.points
         ax2.plot(pts[:, 0], pts[:, 1], color="white", lw=0.8)
