@@ -498,3 +498,17 @@ def test_warnings_for_vertical_extent_and_wire_touching():
     low = circular_loop(0.02, 5e-4, center=(0, 0, 4e-4))
     with pytest.warns(WptskinWarning, match="within its wire radius"):
         halfspace_impedance([low], F, COPPER, panel_length=0.005)
+
+
+def test_the_pair_sums_on_two_threads_are_those_of_one(monkeypatch, coils):
+    import wptskin.em.halfspace as halfspace
+
+    layers = [(1e-3, 5.8e7, 1.0), (math.inf, 0.0, 1.0)]
+    batches, run = [], halfspace._pair_sums
+    monkeypatch.setattr(halfspace, "_pair_sums", lambda calls: batches.append(len(calls))
+                        or run(calls))
+    threaded = halfspace_impedance(coils, [1e6, 6.78e6], layers, surface=-2e-3)
+    assert max(batches) >= 2  # the threads had work to share
+    monkeypatch.setattr(halfspace.os, "cpu_count", lambda: 1)
+    alone = halfspace_impedance(coils, [1e6, 6.78e6], layers, surface=-2e-3)
+    np.testing.assert_array_equal(threaded, alone)  # bit for bit

@@ -169,6 +169,7 @@ from __future__ import annotations
 import dataclasses
 import logging
 import math
+import os
 import warnings
 from numbers import Number
 
@@ -686,27 +687,48 @@ def _remainder_sum(points, kernel: _Remainder, n: int) -> np.ndarray:
     keys, inverse = np.unique(np.round(height / quantum), return_inverse=True)
     members = [np.flatnonzero(inverse == c) for c in range(len(keys))]
     level = np.array([height[m].mean() for m in members])
-    out = np.zeros((n, n), dtype=complex)
     flat_pos = np.ascontiguousarray(pos[:, :2])
     flat_dl = np.ascontiguousarray(dl[:, :2])
+    blocks, tabled = [], []
     for u in range(len(members)):
         for v in range(u, len(members)):
             iu, iv = members[u], members[v]
             big_h = float(level[u] + level[v])
             block = np.zeros((n, n), dtype=complex)
             if len(iu) * len(iv) >= _DIRECT_BELOW:
-                table = kernel.table(big_h)
-                _table_pairs(flat_pos[iu], flat_dl[iu], owner[iu], flat_pos[iv],
-                             flat_dl[iv], owner[iv], u == v, big_h, table.width,
-                             table.coef, block)
+                table = kernel.table(big_h)  # built here, in order: tables are Python
+                tabled.append((flat_pos[iu], flat_dl[iu], owner[iu], flat_pos[iv],
+                               flat_dl[iv], owner[iv], u == v, big_h, table.width,
+                               table.coef, block))
             else:
                 rho = np.hypot(pos[iu, 0][:, None] - pos[iv, 0],
                                pos[iu, 1][:, None] - pos[iv, 1])
                 dot = dl[iu, 0][:, None] * dl[iv, 0] + dl[iu, 1][:, None] * dl[iv, 1]
                 k = kernel.direct(rho.ravel(), big_h).reshape(rho.shape)
                 block = onehot[iu].T @ ((dot * k) @ onehot[iv])
-            out += block if u == v else block + block.T
+            blocks.append((block, u == v))
+    _pair_sums(tabled)
+    out = np.zeros((n, n), dtype=complex)
+    for block, same in blocks:  # in the same order, whichever thread filled them
+        out += block if same else block + block.T
     return 0.5 * (out + out.T)
+
+
+def _pair_sums(calls) -> None:
+    """Run the :func:`_table_pairs` calls, on two threads when there are several.
+
+    The compiled kernel releases the GIL, and each call fills its own block, so the
+    blocks are the same as one after the other.
+    """
+    if len(calls) < 2 or (os.cpu_count() or 1) < 2:
+        for args in calls:
+            _table_pairs(*args)
+        return
+    from concurrent.futures import ThreadPoolExecutor
+
+    with ThreadPoolExecutor(max_workers=2) as pool:
+        for done in [pool.submit(_table_pairs, *args) for args in calls]:
+            done.result()
 
 
 def halfspace_impedance(filaments, frequency, layers, surface=0.0, *, order=GAUSS_ORDER,
