@@ -17,6 +17,11 @@ def cache(tmp_path, monkeypatch):
     return tmp_path / "cache"
 
 
+def entries(cache, kind="metal"):
+    """The number of entries of one kind (resistances are cached beside the metal)."""
+    return len(list((cache / kind).rglob("*.npy")))
+
+
 def metal_link(design, **change):
     variant = dataclasses.replace(design, **change) if change else design
     motors = tuple(m for m in variant.metal if m.under_units)
@@ -31,11 +36,11 @@ def test_results_are_identical_without_cold_and_warm(kanada, cache, monkeypatch)
     assert not cache.exists()
     monkeypatch.setenv("WPTSKIN_CACHE", "1")
     cold = metal_link(kanada).coil_impedance(f)  # fresh links: no in-memory reuse
-    assert _cache.usage()[0] == 1
+    assert entries(cache) == 1
     warm = metal_link(kanada).coil_impedance(f)
     np.testing.assert_array_equal(cold, off)  # bit for bit
     np.testing.assert_array_equal(warm, off)
-    assert _cache.usage()[0] == 1
+    assert entries(cache) == 1
 
 
 def test_a_change_of_geometry_frequency_or_conductor_is_a_new_entry(kanada, cache):
@@ -44,7 +49,7 @@ def test_a_change_of_geometry_frequency_or_conductor_is_a_new_entry(kanada, cach
     metal_link(kanada).coil_impedance(np.array([6.79e6]))
     metal_link(kanada, tx=dataclasses.replace(kanada.tx, width=0.05)).coil_impedance(f)
     metal_link(kanada, tx_rx_distance=0.012).coil_impedance(f)
-    assert _cache.usage()[0] == 4
+    assert entries(cache) == 4
     keys = {_cache.digest([np.zeros(3)]), _cache.digest([np.zeros(3, dtype=np.float32)]),
             _cache.digest([np.zeros((3, 1))]), _cache.digest([(0.0, 0.0, 0.0)]),
             _cache.digest([np.zeros(3)], ["wptskin.em.metal"])}
@@ -66,9 +71,11 @@ def test_the_cache_command_shows_and_clears(kanada, cache, capsys):
     metal_link(kanada).coil_impedance(np.array([6.78e6]))
     assert main(["cache", "info", "--json"]) == 0
     info = json.loads(capsys.readouterr().out)
-    assert info["entries"] == 1 and info["folder"] == str(cache) and info["enabled"]
+    count = len(list(cache.rglob("*.npy")))
+    assert count >= 1 and entries(cache) == 1
+    assert info["entries"] == count and info["folder"] == str(cache) and info["enabled"]
     assert main(["cache", "clear"]) == 0
-    assert capsys.readouterr().out.startswith("removed 1 entries")
+    assert capsys.readouterr().out.startswith(f"removed {count} entries")
     assert _cache.usage() == (0, 0)
 
 
@@ -110,7 +117,7 @@ def test_the_reports_optimisation_replays_its_evaluations(kanada, cache, monkeyp
     design = dataclasses.replace(kanada, optimise=spec, metal=())
     first = section(design, "optimisation")
     kept = sorted(_cache.optimiser_folder().glob("eval-*.json"))
-    assert len(kept) > 4 and _cache.usage()[0] == len(kept)
+    assert len(kept) > 4
 
     computed = []
     original = run.evaluate
@@ -125,3 +132,22 @@ def test_the_reports_optimisation_replays_its_evaluations(kanada, cache, monkeyp
     assert before.splitlines()[-1] == after.splitlines()[-1]  # the optimum's sensitivity
     assert before.split("\n")[3].split()[1] == after.split("\n")[3].split()[1]  # optimum
     assert main(["cache", "clear"]) == 0 and _cache.usage() == (0, 0)
+
+
+def test_a_coils_resistance_is_kept_and_read_back_exactly(cache, monkeypatch):
+    import wptskin.link as link
+    from wptskin.geometry import circular_loop
+
+    coil = circular_loop(0.01, 2.5e-4)
+    f = np.array([1e6, 6.78e6, 2e7])
+    monkeypatch.setenv("WPTSKIN_CACHE", "0")
+    off = link._resistance(coil, f, "exact")
+    monkeypatch.setenv("WPTSKIN_CACHE", "1")
+    cold = link._resistance(coil, f, "exact")
+    monkeypatch.setattr(link, "ac_resistance", lambda *a: pytest.fail("computed again"))
+    warm = link._resistance(coil, f, "exact")
+    np.testing.assert_array_equal(cold, off)
+    np.testing.assert_array_equal(warm, off)
+    assert entries(cache, "resistance") == 1
+    with pytest.raises(pytest.fail.Exception):  # other frequencies or model: a new entry
+        link._resistance(coil, f[:2], "exact")

@@ -222,7 +222,7 @@ class Link:
             if 0.5 < ratio < 2:
                 return ratio * winding_resistance(winding, tuple(freq.tolist()),
                                                   self.design.proximity)
-        return ac_resistance(coil, freq, self.design.proximity)
+        return _resistance(coil, freq, self.design.proximity)
 
     def coil_impedance(self, frequency) -> np.ndarray:
         """Impedance matrix of the coils, R + j omega L plus the metal's, (F, n, n) [ohm]."""
@@ -418,10 +418,28 @@ def winding_resistance(winding, frequency: tuple, proximity: str = "exact") -> n
     proximity : {"exact", "ferreira", "none"}, optional
         The proximity-effect model (:func:`wptskin.em.ac_resistance`).
     """
-    out = np.asarray(ac_resistance(winding.filament("coil"), np.array(frequency), proximity),
-                     dtype=float).reshape(-1)
+    out = np.array(_resistance(winding.filament("coil"), np.array(frequency), proximity),
+                   dtype=float).reshape(-1)
     out.setflags(write=False)
     return out
+
+
+#: The modules that compute a coil's AC resistance (their source is in its cache key).
+_RESISTANCE_MODULES = ("wptskin.em.resistance", "wptskin.em.multipole", "wptskin.em.proximity",
+                       "wptskin.em.skin", "wptskin.em.wire", "wptskin.em.field",
+                       "wptskin.em.inductance", "wptskin.em._segments", "wptskin.em._arcs")
+
+
+def _resistance(coil: Filament, freq: np.ndarray, proximity: str) -> np.ndarray:
+    """:func:`wptskin.em.ac_resistance` at each frequency [ohm], kept in the disk cache.
+
+    The exact proximity solution takes seconds over a measurement's grid; a later run
+    with the same coil, frequencies and code reads it back, bit for bit.
+    """
+    freq = np.atleast_1d(np.asarray(freq, dtype=float))
+    return cached("resistance", (_coil_parts(coil), freq, proximity),
+                  lambda: np.asarray(ac_resistance(coil, freq, proximity), dtype=float),
+                  _RESISTANCE_MODULES)
 
 
 @functools.lru_cache(maxsize=256)
@@ -433,7 +451,7 @@ def winding_length(winding) -> float:
 @functools.lru_cache(maxsize=64)
 def coil_resistance(winding, frequency: float, proximity: str = "exact") -> float:
     """AC resistance of a winding alone at ``frequency`` [ohm] (a memo of the last 64)."""
-    return float(ac_resistance(winding.filament("coil"), frequency, proximity))
+    return float(_resistance(winding.filament("coil"), frequency, proximity)[0])
 
 
 @dataclass(frozen=True, repr=False)
