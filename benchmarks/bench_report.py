@@ -1,49 +1,131 @@
-"""Time of the whole design report for the paper's design (issue 9 target: under 2 min on
-2 cores).
+"""The design report's time: before and after, cold, warm and after one TX edit.
 
-Run with ``python benchmarks/bench_report.py``. It times every section of the report
-(``wptskin.report.build``) once, then the whole report written to a temporary folder
-(HTML and PDF), and prints a table of seconds and shares; the last line compares the
-total with the target. A warm-up run of one small study loads the numba kernels first,
-as a user's second report would find them.
+Run with ``python benchmarks/bench_report.py`` (about 5 minutes on 2 cores). Every run is
+the real command, ``python -m wptskin.cli report DESIGN -o FOLDER`` (HTML and PDF), in a
+fresh process, timed by wall clock and by CPU seconds (user + system of the process and
+the children it waited for):
+
+- ``before``: the code at ``--baseline`` (default: the commit issue 17 was filed
+  against), checked out in a temporary git worktree and run once untimed first so that
+  its numba kernels are compiled, as a user's second report would find them;
+- ``cold``: this checkout with a new, empty disk cache (numba's own cache warm);
+- ``warm``: again, with the cache the cold run filled;
+- ``tx edit``: the design with its ``[tx] width`` changed (4 cm -> 4.5 cm for the
+  shipped design), with the warm cache: what a user waits for after editing one
+  dimension.
+
+It prints each run's wall and CPU seconds, each section's time (``--verbose``), and the
+ratios against ``before`` with the targets of issue 17 (cold at least 3x, the TX edit at
+least 10x faster). ``--no-baseline`` skips the old code.
 """
 
 from __future__ import annotations
 
+import argparse
+import os
+import re
+import resource
+import shutil
+import subprocess
 import sys
 import tempfile
 import time
-import warnings
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).parents[1]))
+ROOT = Path(__file__).parents[1]
+BASELINE = "21135ca"  # main when issue 17 was filed (the README then said 68 s)
+TARGETS = {"cold": 3.0, "tx edit": 10.0}
 
-from wptskin import studies  # noqa: E402
-from wptskin.iotools import read_design  # noqa: E402
-from wptskin.report.build import write_design_report  # noqa: E402
 
-TARGET = 120.0
+def run_report(source: Path, design: Path, cache: Path, output: Path,
+               verbose: bool = True) -> dict:
+    """One report in a fresh process: wall and CPU seconds and the section times.
+
+    ``verbose``: ask for the section times (the baseline's report has no --verbose).
+    """
+    env = {**os.environ, "PYTHONPATH": str(source), "WPTSKIN_CACHE_DIR": str(cache)}
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
+    start = time.perf_counter()
+    done = subprocess.run([sys.executable, "-m", "wptskin.cli", "report", str(design),
+                           "-o", str(output), *["--verbose"] * verbose], env=env, cwd=source,
+                          capture_output=True, text=True)
+    wall = time.perf_counter() - start
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    if done.returncode not in (0, 1):  # 1: a section could not be built (said in it)
+        raise SystemExit(f"the report failed:\n{done.stderr[-2000:]}")
+    sections = {m[1]: float(m[2]) for m in re.finditer(
+        r"^\s+(\w+)\s+(?:ok|failed)\s+([\d.]+) s$", done.stdout + done.stderr, re.M)}
+    cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+    return {"wall": wall, "cpu": cpu, "sections": sections}
+
+
+def edited_width(design: Path, folder: Path) -> Path:
+    """A copy of ``design`` with its [tx] width 0.5 cm wider, in ``folder``.
+
+    The copy sits in ``folder/<design's folder name>`` beside links to the folders its
+    relative paths reach (``../measurements``), so that it reads as the original does
+    and nothing is written into the repository.
+    """
+    text = design.read_text(encoding="utf-8")
+    tx = text.index("[tx]")
+    found = re.compile(r'^width = "([\d.]+) cm"', re.M).search(text, tx)
+    if found is None:
+        raise SystemExit(f"{design}: no [tx] width in cm to edit")
+    wider = f'width = "{float(found[1]) + 0.5:g} cm"'
+    home = folder / design.parent.name
+    home.mkdir(parents=True)
+    for sibling in design.parent.parent.iterdir():
+        if sibling.is_dir() and sibling != design.parent:
+            (folder / sibling.name).symlink_to(sibling)
+    copy = home / design.name
+    copy.write_text(text[:found.start()] + wider + text[found.end():], encoding="utf-8")
+    return copy
 
 
 def main() -> None:
-    design = read_design(Path(__file__).parents[1] / "coil_designs" / "kanada2025.toml")
-    warnings.simplefilter("ignore")
-    studies.power(design)  # warm-up
-    rows = []
-    for name, run in studies.STUDIES.items():
-        start = time.perf_counter()
-        run(design)
-        rows.append((f"study {name}", time.perf_counter() - start))
-    with tempfile.TemporaryDirectory() as folder:
-        start = time.perf_counter()
-        write_design_report(design, folder, progress=False)
-        total = time.perf_counter() - start
-    print(f"{'step':<22} {'seconds':>8}")
-    for name, seconds in rows:
-        print(f"{name:<22} {seconds:8.2f}")
-    print(f"{'whole report':<22} {total:8.2f}")
-    print(f"target {TARGET:.0f} s: {'met' if total < TARGET else 'MISSED'} "
-          f"({total / TARGET:.2f} of it)")
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--design", type=Path, default=ROOT / "coil_designs" / "kanada2025.toml")
+    parser.add_argument("--baseline", default=BASELINE, help="git revision of 'before'")
+    parser.add_argument("--no-baseline", action="store_true", help="skip the old code")
+    args = parser.parse_args()
+    design = args.design.resolve()
+    runs = {}
+    with tempfile.TemporaryDirectory() as scratch:
+        scratch = Path(scratch)
+        if not args.no_baseline:
+            old = scratch / "before"
+            subprocess.run(["git", "worktree", "add", "--detach", "-q", str(old),
+                            args.baseline], cwd=ROOT, check=True)
+            try:
+                old_design = old / design.relative_to(ROOT)
+                run_report(old, old_design, scratch / "c0", scratch / "r0", False)  # compile
+                runs["before"] = run_report(old, old_design, scratch / "c1", scratch / "r1",
+                                            False)
+            finally:
+                subprocess.run(["git", "worktree", "remove", "--force", str(old)], cwd=ROOT,
+                               check=False)
+        run_report(ROOT, design, scratch / "warm-up", scratch / "r2")  # numba's cache
+        cache = scratch / "cache"
+        runs["cold"] = run_report(ROOT, design, cache, scratch / "r3")
+        runs["warm"] = run_report(ROOT, design, cache, scratch / "r4")
+        edited = edited_width(design, scratch / "edited")
+        runs["tx edit"] = run_report(ROOT, edited, cache, scratch / "r5")
+        shutil.rmtree(scratch / "warm-up", ignore_errors=True)
+    names = list(dict.fromkeys(n for r in runs.values() for n in r["sections"]))
+    print(f"report of {design.name} (each run a new process; CPU includes its children)")
+    print(f"{'':<14}" + "".join(f"{name:>10}" for name in runs))
+    for name in names:
+        print(f"{name:<14}" + "".join(f"{r['sections'].get(name, float('nan')):10.1f}"
+                                      for r in runs.values()))
+    print(f"{'wall [s]':<14}" + "".join(f"{r['wall']:10.1f}" for r in runs.values()))
+    print(f"{'CPU [s]':<14}" + "".join(f"{r['cpu']:10.1f}" for r in runs.values()))
+    if "before" in runs:
+        base = runs["before"]
+        for name, target in TARGETS.items():
+            wall = base["wall"] / runs[name]["wall"]
+            cpu = base["cpu"] / runs[name]["cpu"]
+            print(f"{name}: {wall:.1f}x faster by wall time, {cpu:.1f}x by CPU time "
+                  f"(target {target:g}x: {'met' if wall >= target else 'MISSED'})")
 
 
 if __name__ == "__main__":
