@@ -379,18 +379,20 @@ def test_pdf_text_lines_are_drawn_as_text_artists_draw_them(monkeypatch):
     assert len(pages) == 3 and all(not p.placed for p in pages)
     assert sum(len(p.lines) for p in pages) > 40
     artists = io.BytesIO()
-    file = PdfFile(artists, metadata={"Title": doc.title, "Subject": doc.subtitle,
-                                      "Creator": "wptskin"})
-    for page in pages:
-        for x, y, text, style in page.lines:
-            page.figure.text(x, y, text, ha="left", va="baseline",
-                             **document._STYLES[style])
-        file.newPage(*document._PAGE)
-        draw_pdf(file, page.figure)
-        file.endStream()
-    file.finalize()
-    file.close()
+    with matplotlib.rc_context({"pdf.fonttype": 42}):  # the report's TrueType fonts
+        file = PdfFile(artists, metadata={"Title": doc.title, "Subject": doc.subtitle,
+                                          "Creator": "wptskin"})
+        for page in pages:
+            for x, y, text, style in page.lines:
+                page.figure.text(x, y, text, ha="left", va="baseline",
+                                 **document._STYLES[style])
+            file.newPage(*document._PAGE)
+            draw_pdf(file, page.figure)
+            file.endStream()
+        file.finalize()
+        file.close()
     assert direct.getvalue() == artists.getvalue()
+    assert b"/FontFile2" in direct.getvalue()  # TrueType embedded, not Type 3
 
 
 PDFTOTEXT = shutil.which("pdftotext")
