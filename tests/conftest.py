@@ -49,6 +49,21 @@ def kanada_link(kanada):
 
 
 @pytest.fixture(scope="session")
+def corpus(root):
+    """``corpus(name)``: a file of ../shared/touchstone/corpus; skips the test if absent.
+
+    The corpus (real VNA measurements) lies outside the project: a user's clone has none.
+    """
+    def find(name: str) -> Path:
+        path = root.parent / "shared" / "touchstone" / "corpus" / name
+        if not path.is_file():
+            pytest.skip(f"corpus file {path} is absent")
+        return path
+
+    return find
+
+
+@pytest.fixture(scope="session")
 def examples() -> Path:
     """The folder of example designs that are not the paper's."""
     return ROOT / "coil_designs" / "examples"

@@ -9,7 +9,6 @@ the tests skip when that folder is absent.
 from __future__ import annotations
 
 import math
-from pathlib import Path
 from types import SimpleNamespace
 
 import numpy as np
@@ -57,18 +56,6 @@ def _pair(freq, r21=0.0, caps=(None, None)):
         if c is not None:
             z[:, i, i] += 1 / (1j * w * c)
     return z
-
-
-@pytest.fixture(scope="module")
-def corpus(root):
-    """``corpus(name)``: a file of ../shared/touchstone/corpus; the test skips if absent."""
-    def find(name: str) -> Path:
-        path = root.parent / "shared" / "touchstone" / "corpus" / name
-        if not path.is_file():
-            pytest.skip(f"corpus file {path} is absent")
-        return path
-
-    return find
 
 
 @pytest.fixture(scope="module")

@@ -12,7 +12,6 @@ import math
 import pickle
 import re
 import warnings
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -27,18 +26,6 @@ from wptskin.iotools.touchstone import Measurement, read_touchstone
 def conformance(root):
     """The folder of the conformance suite's files (tests/data/touchstone)."""
     return root / "tests" / "data" / "touchstone"
-
-
-@pytest.fixture(scope="module")
-def corpus(root):
-    """``corpus(name)``: a file of ../shared/touchstone/corpus; the test skips if absent."""
-    def find(name: str) -> Path:
-        path = root.parent / "shared" / "touchstone" / "corpus" / name
-        if not path.is_file():
-            pytest.skip(f"corpus file {path} is absent")
-        return path
-
-    return find
 
 
 # ---------------------------------------------------------------- malformed files
