@@ -74,6 +74,8 @@ def test_the_cache_command_shows_and_clears(kanada, cache, capsys):
     count = len(list(cache.rglob("*.npy")))
     assert count >= 1 and entries(cache) == 1
     assert info["entries"] == count and info["folder"] == str(cache) and info["enabled"]
+    assert info["kinds"]["metal"]["entries"] == 1  # and its other kinds, each counted
+    assert sum(k["entries"] for k in info["kinds"].values()) == count
     assert main(["cache", "clear"]) == 0
     assert capsys.readouterr().out.startswith(f"removed {count} entries")
     assert _cache.usage() == (0, 0)

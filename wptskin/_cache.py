@@ -1,13 +1,14 @@
 """A disk cache of computed arrays, keyed by a hash of everything they depend on.
 
-The costly steps of a link (the eddy currents of meshed metal, a layered half-space) are
-pure functions of their inputs: the coils' geometry and wire, the bodies' mesh and
-conductor, the frequency grid, and the code. :func:`cached` hashes all of these (the
-code by wptskin's version, this cache's :data:`SCHEMA` and the sha256 of the source
-files that compute the array) and keeps the result as a ``.npy`` file (no pickles) in a
-user cache folder, so that a second report, or one that changed something else, reuses
-it. Files are written under a temporary name and renamed, so a crash never leaves a
-partial entry; an unreadable entry is recomputed.
+The costly steps of a link (the eddy currents of meshed metal, a layered half-space, a
+coil's AC resistance) are pure functions of their inputs: the coils' geometry and wire,
+the bodies' mesh and conductor, the frequency grid, and the code. :func:`cached` hashes
+all of these (the code by wptskin's version, this cache's :data:`SCHEMA` and the sha256
+of the source files that compute the array) and keeps the result as a ``.npy`` file (no
+pickles) in a user cache folder, so that a second report, or one that changed something
+else, reuses it. Files are written under a temporary name and renamed, so a crash never
+leaves a partial entry; an unreadable entry is recomputed. The optimiser keeps its
+evaluations in the folder of :func:`optimiser_folder` (JSON, its own format).
 
 Where: ``WPTSKIN_CACHE_DIR`` if set, else the platform's user cache folder
 (``platformdirs.user_cache_dir("wptskin")``, e.g. ``~/.cache/wptskin``). ``WPTSKIN_CACHE
@@ -27,7 +28,7 @@ from pathlib import Path
 import numpy as np
 
 __all__ = ["SCHEMA", "cache_dir", "enabled", "digest", "code_digest", "cached", "clear",
-           "usage", "optimiser_folder"]
+           "usage", "kinds", "optimiser_folder"]
 
 #: The layout of the cache's entries; a change makes every older entry unused.
 SCHEMA = 1
@@ -178,11 +179,24 @@ def optimiser_folder() -> Path:
     return cache_dir() / "optimise"
 
 
-def usage() -> tuple[int, int]:
-    """The number of entries (arrays and optimiser evaluations) and their size [bytes]."""
-    root = cache_dir()
+def usage(kind: str | None = None) -> tuple[int, int]:
+    """The number of entries (arrays and optimiser evaluations) and their size [bytes].
+
+    Parameters
+    ----------
+    kind : str, optional
+        Only the entries of one kind (a folder of the cache: "metal", "resistance",
+        "optimise", ...); all by default.
+    """
+    root = cache_dir() if kind is None else cache_dir() / kind
     files = [*root.rglob("*.npy"), *root.rglob("eval-*.json")] if root.is_dir() else []
     return len(files), sum(p.stat().st_size for p in files)
+
+
+def kinds() -> list[str]:
+    """The kinds of entry the cache holds now (its folders), sorted."""
+    root = cache_dir()
+    return sorted(p.name for p in root.iterdir() if p.is_dir()) if root.is_dir() else []
 
 
 def clear() -> tuple[int, int]:

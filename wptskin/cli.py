@@ -537,9 +537,13 @@ def _cache(args) -> dict:
                 "json": {"folder": str(folder), "removed": files, "bytes": size}}
     files, size = disk.usage()
     state = "" if disk.enabled() else " (off: WPTSKIN_CACHE=0)"
-    return {"text": f"{folder}: {files} entries, {size / 1e6:.1f} MB{state}",
+    each = {kind: disk.usage(kind) for kind in disk.kinds()}
+    lines = "".join(f"\n  {kind:<12} {n:6d} entries {b / 1e6:8.1f} MB"
+                    for kind, (n, b) in each.items() if n)
+    return {"text": f"{folder}: {files} entries, {size / 1e6:.1f} MB{state}{lines}",
             "json": {"folder": str(folder), "entries": files, "bytes": size,
-                     "enabled": disk.enabled()}}
+                     "enabled": disk.enabled(),
+                     "kinds": {k: {"entries": n, "bytes": b} for k, (n, b) in each.items()}}}
 
 
 def _sweep(args) -> dict:
@@ -813,10 +817,11 @@ def _parser() -> argparse.ArgumentParser:
     sweep.add_argument("--json", action="store_true", help="print the results as JSON (SI)")
     sweep.set_defaults(run=_sweep)
     cache = commands.add_parser(
-        "cache", help="the disk cache of metal and half-space solutions",
+        "cache", help="the disk cache of what runs computed",
         description="Show or empty the disk cache where the eddy-current and half-space "
-        "solutions are kept between runs (WPTSKIN_CACHE_DIR, else the user cache folder; "
-        "WPTSKIN_CACHE=0 turns it off).")
+        "solutions, the coils' AC resistances, the serpentine fitting's random sets and "
+        "the report's optimiser evaluations are kept between runs (WPTSKIN_CACHE_DIR, "
+        "else the user cache folder; WPTSKIN_CACHE=0 turns it off).")
     cache.add_argument("action", choices=("info", "clear"), help="show it, or empty it")
     cache.add_argument("--json", action="store_true", help="print the results as JSON")
     cache.set_defaults(run=_cache)
