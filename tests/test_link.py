@@ -179,6 +179,14 @@ def test_e_series_capacitors_and_their_cost(tmp_path, kanada, kanada_path):
     assert 0 < summary.rounding_cost < summary.loop_joint_efficiency
     exact = link_summary(kanada)
     assert exact.rounding_cost is None
+    # Without the band (postures, objects, sweep cases): the same efficiencies at f0,
+    # no band response and no rounding cost.
+    short = link_summary(design, band=False)
+    for name in ("pair_efficiency", "joint_efficiency", "loop_pair_efficiency",
+                 "loop_joint_efficiency", "joint_loads"):
+        np.testing.assert_array_equal(getattr(short, name), getattr(summary, name))
+    assert short.band is None and short.rounding_cost is None and summary.band is not None
+    assert short.band_frequency.size == short.band_efficiency.size == 0
 
 
 @pytest.mark.parametrize("tuning", ["series", "parallel"])

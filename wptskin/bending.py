@@ -119,7 +119,7 @@ def posture_result(design: Design, backbone=None, placement: str | None = None,
     coils = None if backbone is None else design.coils(backbone, placement, side_offset,
                                                        side=side, wall=wall)
     link = Link.from_design(design, coils)
-    summary = link_summary(design, link)
+    summary = link_summary(design, link, band=False)  # the efficiencies at f0 only
     rx = link.indices("rx")
     pair = (summary.loop_pair_efficiency if summary.loop_pair_efficiency is not None
             else summary.pair_efficiency)

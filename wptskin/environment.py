@@ -358,7 +358,7 @@ def ferrite_study(design: Design, height: float, metal: str = "stainless_304",
     for name, layers in cases:
         link = Link(design, bare.coils, bare.roles, bare.external, (),
                     None if layers is None else (layers, height))
-        summary = link_summary(design, link)
+        summary = link_summary(design, link, band=False)
         out.append((name, float(summary.best_joint_efficiency)))
     return out
 

@@ -606,7 +606,8 @@ class LinkSummary(Display):
                 else self.joint_efficiency)
 
 
-def link_summary(design: Design, link: Link | None = None) -> LinkSummary:
+def link_summary(design: Design, link: Link | None = None, *,
+                 band: bool = True) -> LinkSummary:
     """Efficiencies and optimal loads of a design's link at its frequency.
 
     The steps: coil parameters (:func:`coil_parameters`); port impedance matrix with the
@@ -616,6 +617,22 @@ def link_summary(design: Design, link: Link | None = None) -> LinkSummary:
     if the design has one, through the drive loop; the efficiency at the design's load
     (:func:`wptskin.circuit.network_efficiency`); the response over the ISM band; and
     the cost of rounding the capacitors to an E-series.
+
+    Parameters
+    ----------
+    design : Design
+        The design.
+    link : Link, optional
+        Its link (default: :meth:`Link.from_design`).
+    band : bool, optional
+        False leaves out the response over the band and the E-series rounding cost
+        (``band``, ``band_frequency``, ``band_efficiency`` and ``rounding_cost`` empty),
+        for callers that need only the efficiencies at the design frequency (a posture,
+        an object, a sweep case).
+
+    Returns
+    -------
+    LinkSummary
     """
     from wptskin.measures import efficiency
 
@@ -641,7 +658,7 @@ def link_summary(design: Design, link: Link | None = None) -> LinkSummary:
                                       complex(at_load.input_impedance))
     fixed = ([design.load_resistance] * len(used.loaded) if design.load_resistance is not None
              else list(np.asarray(best.loads).reshape(-1)))  # the design's, else optimal
-    edges = design_band(design)
+    full, edges = band, (design_band(design) if band else None)
     band = None
     band_f = band_eta = np.empty(0)
     if edges is not None:
@@ -653,7 +670,7 @@ def link_summary(design: Design, link: Link | None = None) -> LinkSummary:
         at_f0 = float(used.efficiency(0, fixed).efficiency)
         band = band_check(band_f, band_eta, lower=at_f0 - BAND_TOLERANCE, band=edges)
     rounding = None
-    if design.tuning is not None and design.tuning.e_series is not None:
+    if full and design.tuning is not None and design.tuning.e_series is not None:
         exact = drive_configuration(link, f0, used.via_loop, exact=True)
         ideal = exact.optimum()
         rounded = used.efficiency(0, exact.optimal_loads())

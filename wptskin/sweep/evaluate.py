@@ -76,7 +76,7 @@ def evaluate_design(design: Design) -> dict[str, tuple]:
     >>> out["coupling"][1:], out["joint_efficiency"][1:]
     (('1', ('unit',)), ('1', ()))
     """
-    summary = link_summary(design)
+    summary = link_summary(design, band=False)  # no output needs the band
     p = summary.parameters
     rx = [i for i, role in enumerate(design.roles) if role == "rx"]
     coupling = np.asarray(p.coupling, dtype=float)
