@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import contextlib
 import contextvars
+import functools
 
 __all__ = ["progress", "quiet"]
 
@@ -41,13 +42,19 @@ def progress(iterable, desc: str, unit: str = "step", total: int | None = None,
     tqdm.tqdm
         The wrapped iterable (``set_postfix_str`` names the current step).
     """
+    return _bar_class()(iterable, desc=desc, unit=unit, total=total, initial=initial, leave=False,
+                disable=True if _QUIET.get() or not enabled else None)
+
+
+@functools.cache
+def _bar_class():
+    """The bar class: tqdm without its monitor thread (tqdm loads here, on first use)."""
     from tqdm import tqdm
 
-    class _Bar(tqdm):
+    class Bar(tqdm):
         monitor_interval = 0
 
-    return _Bar(iterable, desc=desc, unit=unit, total=total, initial=initial, leave=False,
-                disable=True if _QUIET.get() or not enabled else None)
+    return Bar
 
 
 @contextlib.contextmanager

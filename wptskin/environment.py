@@ -91,9 +91,8 @@ def metal_effects(design: Design) -> list[MetalEffect]:
         rx = link.indices("rx")
         lmat = z.imag / omega
         coupling = lmat[0, rx] / np.sqrt(inductance[0] * inductance[rx])
+        best = link_summary(design, link, band=False).best_joint_efficiency
         used = drive_configuration(link, f0, via)
-        # the summary's best joint efficiency, without its band check (no band here)
-        best = used.optimum().efficiency
         fixed = float(used.efficiency(0, loads).efficiency)
         shift = np.where(tuned, design.frequency * (np.sqrt(l0 / inductance) - 1), 0.0)
         out.append(MetalEffect(name, inductance, np.diag(z).real, coupling, shift,

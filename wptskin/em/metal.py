@@ -391,20 +391,15 @@ class _MeshSystem:
 
     def surface(self, f: float):
         """The surface impedance of the bodies' common wall at ``f`` [ohm]."""
-        b = self.bodies[0]
-        return surface_impedance(b.conductor.conductivity, b.conductor.relative_permeability,
-                                 b.thickness, f, self.sheet)
+        return _body_surface(self.bodies[0], f, self.sheet)
 
     def factor(self, f: float) -> tuple:
         """The LU factorisation of Z_mm at ``f`` [Hz] (``scipy.linalg.lu_factor``)."""
         if f in self._factors:
             self._factors.move_to_end(f)
             return self._factors[f]
-        r_b = np.concatenate([surface_impedance(b.conductor.conductivity,
-                                                b.conductor.relative_permeability,
-                                                b.thickness, f, self.sheet)
-                              * np.ones(b.n_edges) for b in self.bodies])
-        r_b = r_b * self.lengths / self.widths
+        r_b = np.concatenate([_body_surface(b, f, self.sheet) * np.ones(b.n_edges)
+                              for b in self.bodies]) * self.lengths / self.widths
         z_mm = 2j * np.pi * f * self.l_mm + (self.ct @ scipy.sparse.diags(r_b)
                                              @ self.c).toarray()
         factor = scipy.linalg.lu_factor(z_mm, check_finite=False)
@@ -412,6 +407,11 @@ class _MeshSystem:
         while len(self._factors) > _FACTORS_KEPT:
             self._factors.popitem(last=False)
         return factor
+
+
+def _body_surface(body: Body, f: float, sheet: str):
+    """The surface impedance of a body's wall at ``f`` [ohm] (:func:`surface_impedance`)."""
+    return surface_impedance(*_wall(body), f, sheet)
 
 
 def _wall(body: Body) -> tuple:

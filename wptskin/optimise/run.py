@@ -389,7 +389,7 @@ def _cache_path(folder: Path, key: str) -> Path:
     return folder / f"eval-{key}.json"
 
 
-def _read_cached(folder: Path, problem: Problem, key: str, point: dict) -> Evaluation | None:
+def _read_cached(folder: Path, key: str, point: dict) -> Evaluation | None:
     path = _cache_path(folder, key)
     if not path.exists():
         return None
@@ -405,7 +405,7 @@ def _read_cached(folder: Path, problem: Problem, key: str, point: dict) -> Evalu
     return dataclasses.replace(found, x=dict(point))  # the same design, this problem's x
 
 
-def _write_cached(folder: Path, problem: Problem, key: str, evaluation: Evaluation) -> None:
+def _write_cached(folder: Path, key: str, evaluation: Evaluation) -> None:
     text = json.dumps({"format": "wptskin-optimise-evaluation", "key": key,
                        "evaluation": evaluation.to_json()}, sort_keys=True)
     with atomic_path(_cache_path(folder, key)) as tmp:
@@ -469,7 +469,7 @@ class _Runner:
 
     def _store(self, key: str, evaluation: Evaluation) -> None:
         if self.folder is not None:
-            _write_cached(self.folder, self.problem, key, evaluation)
+            _write_cached(self.folder, key, evaluation)
         self.memo[key] = evaluation
         self.n_computed += 1
 
@@ -525,8 +525,7 @@ class _Runner:
         for key, point in zip(keys, points, strict=True):
             if key in self.memo or key in todo:
                 continue
-            found = None if self.folder is None else _read_cached(self.folder, self.problem,
-                                                                  key, point)
+            found = None if self.folder is None else _read_cached(self.folder, key, point)
             if found is not None:
                 self.memo[key] = found
             else:
