@@ -7,10 +7,9 @@ numba keeps them on disk (beside their source, in ``__pycache__``, or in
 itself, the first command would compile them one after the other as it meets them
 (about 5 s of CPU); :func:`compile_kernels` instead compiles the two groups at once in
 two worker processes, with a progress bar, and notes that it has done so beside numba's
-cache (:func:`kernels_cached`). The command line does this
-before the first command that computes anything. The kernels of metal
-(:mod:`wptskin.em.metal`) and of a layered half-space (:mod:`wptskin.em.halfspace`)
-compile at their first use, about 1 s each.
+cache (:func:`kernels_cached`). The command line does this before the first command that
+computes anything. The kernels of metal (:mod:`wptskin.em.metal`) and of a layered
+half-space (:mod:`wptskin.em.halfspace`) compile at their first use, about 1 s each.
 """
 
 from __future__ import annotations
