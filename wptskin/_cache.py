@@ -1,8 +1,9 @@
 """A disk cache of computed arrays, keyed by a hash of everything they depend on.
 
-The costly steps of a link (the eddy currents of meshed metal, a layered half-space, a
-coil's AC resistance) are pure functions of their inputs: the coils' geometry and wire,
-the bodies' mesh and conductor, the frequency grid, and the code. :func:`cached` hashes
+The costly steps of a link (the eddy currents of meshed metal and the metal mesh's own
+inductance matrix and eigenmodes, a layered half-space, a coil's AC resistance) are pure
+functions of their inputs: the coils' geometry and wire, the bodies' mesh and conductor,
+the frequency grid, and the code. :func:`cached` hashes
 all of these (the code by wptskin's version, this cache's :data:`SCHEMA` and the sha256
 of the source files that compute the array) and keeps the result as a ``.npy`` file (no
 pickles) in a user cache folder, so that a second report, or one that changed something

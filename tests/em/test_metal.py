@@ -192,6 +192,7 @@ def test_moving_coils_and_bodies_together(two_coils_and_metal):
 def test_the_bodies_system_is_built_once_and_reused_exactly(monkeypatch, loop):
     import wptskin.em.metal as metal
 
+    monkeypatch.setenv("WPTSKIN_CACHE", "0")  # this process's reuse only (disk: below)
     body = copper_plate(8)
     fresh = [solve_metal([loop.translated((0, dx, 0))], [body], [F, 2 * F])
              for dx in (0.0, 0.004)]
@@ -212,6 +213,36 @@ def test_the_bodies_system_is_built_once_and_reused_exactly(monkeypatch, loop):
     rhs = np.arange(1.0, 1 + len(z_mm))
     np.testing.assert_allclose(scipy.linalg.lu_solve(system.factor(F), rhs),
                                np.linalg.solve(z_mm, rhs), rtol=1e-10)
+
+
+@pytest.mark.parametrize("conductors", [("copper", "copper"), ("copper", "stainless")])
+def test_a_later_process_reads_the_bodies_matrices_from_disk(monkeypatch, tmp_path, loop,
+                                                             conductors):
+    """One wall (modes) and two walls (L_mm, factorised per frequency) alike."""
+    import wptskin.em.metal as metal
+
+    monkeypatch.setenv("WPTSKIN_CACHE_DIR", str(tmp_path))
+    bodies = [plate(0.04, 0.04, 1e-3, center=(0, 0, z), cells=6, conductor=c)
+              for z, c in zip((-0.003, -0.006), conductors, strict=True)]
+    metal._SYSTEMS.clear()
+    first = solve_metal([loop], bodies, [F, 2 * F])  # assembled and written
+    assert list(tmp_path.glob("mesh/*/*.npy"))
+    built = []
+    original = metal.branch_inductance
+    monkeypatch.setattr(metal, "branch_inductance",
+                        lambda *a: built.append(1) or original(*a))
+    metal._SYSTEMS.clear()  # as a new process finds it
+    again = solve_metal([loop.translated((0.002, 0, 0))], bodies, [F, 2 * F])
+    assert built == []  # nothing assembled: read from the disk
+    monkeypatch.setenv("WPTSKIN_CACHE", "0")
+    metal._SYSTEMS.clear()
+    for disk, solution in ((first, solve_metal([loop], bodies, [F, 2 * F])),
+                           (again, solve_metal([loop.translated((0.002, 0, 0))], bodies,
+                                               [F, 2 * F]))):
+        assert np.array_equal(disk.dz, solution.dz)  # the same bits as without the cache
+        assert np.array_equal(disk.transfer, solution.transfer)
+    assert len(built) == 1
+    metal._SYSTEMS.clear()
 
 
 def test_one_wall_solved_in_eigenmodes_as_by_direct_factorisation(monkeypatch, loop):

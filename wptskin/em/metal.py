@@ -53,6 +53,7 @@ S. Ramo, J. R. Whinnery, T. Van Duzer, *Fields and Waves in Communication Electr
 
 from __future__ import annotations
 
+import functools
 import hashlib
 import math
 from collections import OrderedDict
@@ -66,6 +67,7 @@ import scipy.sparse
 from scipy.sparse.csgraph import breadth_first_order
 
 from wptskin import _validate
+from wptskin._cache import cached
 from wptskin.constants import MU0
 from wptskin.em import _arcs, _segments
 from wptskin.em.skin import skin_depth
@@ -331,7 +333,8 @@ def solve_metal(coils: Sequence[Filament], bodies: Sequence[Body], frequency,
     of bodies and kept for the process's later calls with the same bodies
     (:func:`_mesh_system`), so that coils moved over fixed metal (a width study, an
     optimisation) and further frequencies only add the coils' coupling and products of
-    small matrices. A kept system gives the same result bit for bit.
+    small matrices; its matrices are also kept on disk for later processes. A kept
+    system gives the same result bit for bit.
     """
     coil_list, body_list = _check(coils, bodies)
     freq = np.atleast_1d(_validate.frequencies(frequency, positive=True)).ravel()
@@ -371,6 +374,11 @@ class _MeshSystem:
     ``modes`` holds (Lambda, V, C V), one decomposition for every frequency and coil.
     Otherwise ``modes`` is None and ``factor(f)`` is the LU factorisation of Z_mm at
     ``f`` [Hz], kept for the last :data:`_FACTORS_KEPT` frequencies asked.
+
+    Both L_mm and the modes depend on the bodies' shape alone (nodes, edges, strip
+    widths): they are kept in the disk cache (:func:`wptskin._cache.cached`), so that a
+    later process with the same mesh (another report, the same metal under a new coil)
+    reads them instead of assembling and decomposing them again.
     """
 
     def __init__(self, bodies: list[Body], sheet: str):
@@ -378,16 +386,30 @@ class _MeshSystem:
         self.segments = np.ascontiguousarray(np.concatenate([b.segments for b in bodies]))
         self.widths = np.concatenate([b.widths for b in bodies])
         self.lengths = np.concatenate([b.lengths for b in bodies])
-        lb = MU0 / (4 * np.pi) * branch_inductance(self.segments, GMD_STRIP * self.widths)
         self.c = scipy.sparse.block_diag([loop_matrix(b) for b in bodies], format="csc")
         self.ct = self.c.T.tocsr()
-        self.l_mm = np.asarray(self.ct @ np.asarray(self.ct @ lb).T).T  # L_b symmetric
         self._factors: OrderedDict[float, tuple] = OrderedDict()
+        self._shape = [(b.nodes, b.edges, b.widths) for b in bodies]  # all the matrices need
         self.modes = None
         if len({_wall(b) for b in bodies}) == 1:
-            g = (self.ct @ scipy.sparse.diags(self.lengths / self.widths) @ self.c).toarray()
-            lam, v = scipy.linalg.eigh(self.l_mm, g, check_finite=False)
-            self.modes = (lam, v, np.asarray(self.c @ v))
+            stored = cached("mesh", ("modes", self._shape), self._modes, _MODULES)
+            self.modes = (stored[0], stored[1:], np.asarray(self.c @ stored[1:]))
+
+    @functools.cached_property
+    def l_mm(self) -> np.ndarray:
+        """The loop inductance matrix C^T L_b C, (m, m) [H] (kept in the disk cache)."""
+        return cached("mesh", ("loop inductance", self._shape), self._loop_inductance,
+                      _MODULES)
+
+    def _loop_inductance(self) -> np.ndarray:
+        lb = MU0 / (4 * np.pi) * branch_inductance(self.segments, GMD_STRIP * self.widths)
+        return np.asarray(self.ct @ np.asarray(self.ct @ lb).T).T  # L_b symmetric
+
+    def _modes(self) -> np.ndarray:
+        """Lambda (row 0) over V (rows 1..m): L_mm V = G V Lambda, V^T G V = I."""
+        g = (self.ct @ scipy.sparse.diags(self.lengths / self.widths) @ self.c).toarray()
+        lam, v = scipy.linalg.eigh(self._loop_inductance(), g, check_finite=False)
+        return np.vstack([lam, v])
 
     def surface(self, f: float):
         """The surface impedance of the bodies' common wall at ``f`` [ohm]."""
@@ -419,6 +441,9 @@ def _wall(body: Body) -> tuple:
     return (body.conductor.conductivity, body.conductor.relative_permeability,
             body.thickness)
 
+
+#: The modules whose code computes a body system's matrices (part of their disk cache key).
+_MODULES = ("wptskin.em.metal", "wptskin.em._segments")
 
 #: Body sets whose systems a process keeps, and frequencies factorised per set.
 _SYSTEMS_KEPT, _FACTORS_KEPT = 4, 4
