@@ -2,6 +2,8 @@
 
 import dataclasses
 import importlib.util
+import json
+import os
 import re
 from pathlib import Path
 
@@ -55,6 +57,43 @@ def test_files_and_sections(report):
     # figures: geometry, field, width, distance, bending, objects, fitting, gait, two
     # measurement overlays, the power waterfall, the optimiser's search and its front
     assert html.count('<img src="data:image/png;base64,') == 13
+
+
+#: The numbers of the reduced report's tables and text blocks, recorded before issue 18's
+#: move of the modules into one folder per layer (a move must not change them). Record
+#: again, after a deliberate change of the model, with WPTSKIN_RECORD_REPORT=1.
+NUMBERS = Path(__file__).parents[1] / "data" / "report_numbers_kanada.json"
+_NUMBER = re.compile(r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?")
+
+
+def report_numbers(html: str) -> list[list[str]]:
+    """Each table's (but the provenance's) and each text block's numbers, as printed."""
+    blocks = [b for b in re.findall(r"<table.*?</table>|<pre.*?</pre>", html, re.S)
+              if not b.startswith('<table class="provenance"')]
+    return [_NUMBER.findall(re.sub(r"<[^>]+>", " ", block)) for block in blocks]
+
+
+def _close(printed: str, recorded: str) -> bool:
+    """Equal, or one unit apart in the last printed digit (a rounding edge)."""
+    if printed == recorded:
+        return True
+    digits = len(recorded.split(".")[1].split("e")[0].split("E")[0]) if "." in recorded else 0
+    exponent = re.search(r"[eE]([-+]?\d+)", recorded)
+    unit = 10.0 ** (-digits + (int(exponent[1]) if exponent else 0))
+    return abs(float(printed) - float(recorded)) <= 1.0001 * unit
+
+
+def test_the_report_numbers_are_those_recorded(report):
+    _, _, html = report
+    found = report_numbers(html)
+    if os.environ.get("WPTSKIN_RECORD_REPORT") == "1":
+        NUMBERS.write_text(json.dumps(found, indent=0) + "\n", encoding="utf-8")
+        pytest.skip(f"recorded {NUMBERS}")
+    recorded = json.loads(NUMBERS.read_text(encoding="utf-8"))
+    assert [len(b) for b in found] == [len(b) for b in recorded]
+    wrong = [(k, a, b) for k, (got, want) in enumerate(zip(found, recorded, strict=True))
+             for a, b in zip(got, want, strict=True) if not _close(a, b)]
+    assert wrong == [], f"(block, printed, recorded): {wrong[:10]}"
 
 
 def test_user_strings_are_escaped_in_the_real_report(report):
