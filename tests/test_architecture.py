@@ -12,51 +12,37 @@ from tests.conftest import ROOT
 # Collected at import time (one test per module), so not the ``root`` fixture.
 PACKAGE = ROOT / "wptskin"
 
-# Each layer may import only the layers listed for it (and itself).
-ALLOWED = {
-    "leaves": set(),
-    "geometry": {"leaves"},
-    "em": {"leaves", "geometry"},
-    "circuit": {"leaves"},
-    "design": {"leaves", "geometry", "circuit"},
-    "iotools": {"leaves", "geometry", "design", "circuit"},
-    "posture": {"leaves"},
-    "link": {"leaves", "geometry", "em", "circuit", "design"},
-    "bending": {"leaves", "geometry", "em", "circuit", "design", "link", "posture"},
-    "environment": {"leaves", "geometry", "em", "circuit", "design", "link"},
-    "extract": {"leaves", "iotools", "circuit"},
-    "ports": {"leaves", "link"},
-    "power": {"leaves", "circuit", "design", "link"},
-    "power_spice": {"leaves", "design", "iotools", "link", "power"},
-    "power_gait": {"leaves", "bending", "design", "link", "power"},
-    "calibrate": {"leaves", "design", "extract", "iotools", "link", "ports", "synthetic",
-                  "bending"},
-    "synthetic": {"leaves", "bending", "design", "iotools", "link", "ports"},
-    "ingest": {"leaves", "extract", "iotools"},
-    "report": {"leaves", "geometry", "em", "circuit", "design", "link", "posture",
-               "bending", "extract", "studies", "ingest", "iotools", "ports", "synthetic",
-               "power", "optimise", "units", "calibrate", "sweep"},
-    "optimise": {"leaves", "bending", "design", "environment", "iotools", "link", "power",
-                 "sweep"},
-    "sweep": {"leaves", "design", "link", "iotools", "circuit", "geometry"},
-    "studies": {"leaves", "bending", "design", "environment", "extract", "iotools", "ports",
-                "synthetic", "power", "posture"},
-    "cli": {"leaves", "em", "iotools", "report", "design", "link", "circuit", "posture",
-            "bending", "environment", "calibrate", "extract", "ingest", "ports",
-            "synthetic", "power", "power_gait", "power_spice", "sweep", "studies",
-            "optimise"},
-}
-LEAVES = {"units", "errors", "_validate", "constants", "_display", "_progress", "_cache", "_pool",
-          "__init__"}
-# Modules that belong to another module's layer.
-MEMBERS = {"specs": "design", "measures": "link", "geometry_fit": "calibrate"}
+# The layers of DESIGN.md, from the bottom up: a module imports only its own layer and
+# the layers below it. The physics folders (geometry, posture, em, circuit) are on SI
+# floats and arrays and know nothing of one another but em's use of geometry.
+LAYERS = ["leaves", "geometry", "posture", "em", "circuit", "design", "iotools", "link",
+          "measure", "power", "sweep", "optimise", "studies", "report", "cli"]
+PHYSICS = {"geometry": set(), "posture": set(), "em": {"geometry"}, "circuit": set()}
+ALLOWED = {layer: ({"leaves"} | PHYSICS[layer]) if layer in PHYSICS else set(LAYERS[:k])
+           for k, layer in enumerate(LAYERS)}
+# The modules at the top of wptskin/ that every layer may use (runtime: cache, pools,
+# progress bars).
+LEAVES = {"units", "errors", "_validate", "constants", "_display", "runtime", "__init__"}
 
 
 def layer_of(module: str) -> str:
     parts = module.split(".")[1:]
     if not parts or parts[0] in LEAVES:
         return "leaves"
-    return MEMBERS.get(parts[0], parts[0])
+    return parts[0]
+
+
+def test_the_top_of_the_package_holds_at_most_eight_modules():
+    top = sorted(p.name for p in PACKAGE.glob("*.py"))
+    assert len(top) <= 8, top
+    assert {p.name for p in PACKAGE.iterdir() if p.is_dir() and (p / "__init__.py").exists()
+            } <= set(LAYERS) | {"runtime"}
+
+
+@pytest.mark.parametrize("path", sorted(PACKAGE.rglob("*.py")), ids=lambda p: p.name)
+def test_no_module_is_over_600_lines(path):
+    lines = len(path.read_text(encoding="utf-8").splitlines())
+    assert lines <= 600, f"{path.relative_to(PACKAGE)}: {lines} lines"
 
 
 def wptskin_imports(path: Path):
@@ -77,6 +63,35 @@ def test_lower_layers_never_import_higher_ones(path):
         if other == layer or target == "wptskin":
             continue
         assert other in ALLOWED[layer], f"{module} ({layer}) imports {target} ({other})"
+
+
+def imported_names(path: Path):
+    """Every wptskin module, and every name imported from one, as a dotted path."""
+    tree = ast.parse(path.read_text(encoding="utf-8"))
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Import):
+            yield from (a.name for a in node.names if a.name.startswith("wptskin"))
+        elif isinstance(node, ast.ImportFrom) and (node.module or "").startswith("wptskin"):
+            yield from (f"{node.module}.{a.name}" for a in node.names)
+
+
+def _package(module: str) -> str:
+    return module.rsplit(".", 1)[0]
+
+
+@pytest.mark.parametrize("path", sorted(PACKAGE.rglob("*.py")), ids=lambda p: p.name)
+def test_no_module_imports_another_packages_private_module(path):
+    """Private (``_name``) modules serve their own package; the top's serve every one."""
+    parts = path.relative_to(PACKAGE).with_suffix("").parts
+    module = "wptskin." + ".".join(p for p in parts if p != "__init__")
+    home = module if path.name == "__init__.py" else _package(module)
+    for target in imported_names(path):
+        names = target.split(".")
+        for k, name in enumerate(names[2:], start=2):  # below a package of wptskin's
+            if name.startswith("_"):
+                owner = ".".join(names[:k])
+                assert home == owner or home.startswith(owner + "."), (
+                    f"{module} imports {target}, private to {owner}")
 
 
 def test_import_wptskin_loads_neither_matplotlib_nor_skrf():

@@ -1,14 +1,14 @@
 import numpy as np
 import pytest
 
-from wptskin.bending import (
+from wptskin.link import link_summary
+from wptskin.link.bending import (
     bending_study,
     fixed_tuning,
     gait_series,
     obstacle_series,
     posture_result,
 )
-from wptskin.link import link_summary
 from wptskin.posture import c_shape, straight
 
 

@@ -7,14 +7,14 @@ import numpy as np
 import pytest
 
 from tests.conftest import ROOT
-from wptskin.calibrate import calibrated_design, distance_shifted, fit_calibration
 from wptskin.cli import main
 from wptskin.design import Calibration
 from wptskin.errors import InputError
 from wptskin.iotools import parse_design, read_design
 from wptskin.iotools.export import with_vna_noise, write_touchstone
 from wptskin.link import Link
-from wptskin.ports import port_impedance
+from wptskin.measure.calibrate import calibrated_design, distance_shifted, fit_calibration
+from wptskin.measure.ports import port_impedance
 
 F = np.linspace(5.5e6, 8.0e6, 101)
 NOISE = 1e-4
@@ -194,12 +194,12 @@ def test_fit_request_errors_name_key_and_line(old, new, match, line_of, kanada_p
 
 def test_fit_finds_what_the_motors_do_as_the_eddy_solver_does(root):
     # Independent method: the PEEC eddy-current solution for the motor boxes
-    # (wptskin.environment.metal_effects) against a fit of the model *without* them to
+    # (wptskin.link.environment.metal_effects) against a fit of the model *without* them to
     # the shipped synthetic measurement *with* them (noise 2e-4 on S). The fit's L and R
     # are constants over 5.5-8 MHz while the eddy dL, dR vary slowly with f, so they
     # agree to a few tenths of a percent in L and a few percent in dR, not exactly.
-    from wptskin.environment import metal_effects
     from wptskin.iotools import read_touchstone
+    from wptskin.link.environment import metal_effects
 
     design = read_design(root / "coil_designs" / "kanada2025_metal.toml")
     effects = {e.name: e for e in metal_effects(design)}

@@ -12,16 +12,16 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 
-from wptskin.bending import shape_chain
-from wptskin.calibrate import calibrated_design, fit_calibration, fit_targets
 from wptskin.design import Calibration, check_fit_parameters
 from wptskin.em import mutual_inductance, self_inductance
 from wptskin.errors import InputError, WptskinWarning
-from wptskin.geometry_fit import pitch_bounds, with_geometry
 from wptskin.iotools import parse_design, read_design
 from wptskin.iotools.export import with_vna_noise
 from wptskin.link import Link
-from wptskin.ports import port_impedance
+from wptskin.link.bending import shape_chain
+from wptskin.measure.calibrate import calibrated_design, fit_calibration, fit_targets
+from wptskin.measure.geometry_fit import pitch_bounds, with_geometry
+from wptskin.measure.ports import port_impedance
 from wptskin.units import format_quantity
 
 F0 = 6.78e6

@@ -18,7 +18,8 @@ import numpy as np
 import pytest
 
 from wptskin.errors import WptskinWarning
-from wptskin.extract import (
+from wptskin.iotools import read_touchstone
+from wptskin.measure.extract import (
     EFFECTIVE_INDUCTANCE,
     at_frequency,
     inductance_note,
@@ -27,7 +28,6 @@ from wptskin.extract import (
     two_port,
     zero_crossings,
 )
-from wptskin.iotools import read_touchstone
 
 # Two coils tuned far from 6.78 MHz, one below it and one above: the detection must
 # search the whole measured band (1-15 MHz), not only the design frequency's.

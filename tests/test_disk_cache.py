@@ -6,9 +6,9 @@ import json
 import numpy as np
 import pytest
 
-from wptskin import _cache
 from wptskin.cli import main
 from wptskin.link import Link
+from wptskin.runtime import cache as _cache
 
 
 @pytest.fixture()

@@ -8,7 +8,7 @@ import pytest
 
 from wptskin._display import MAX_REPR, Display, format_value
 from wptskin.link import coil_parameters, link_summary
-from wptskin.power import power_budget
+from wptskin.power.budget import power_budget
 
 
 @pytest.fixture(scope="module")

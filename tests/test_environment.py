@@ -4,9 +4,9 @@ import numpy as np
 import pytest
 
 from wptskin.cli import main
-from wptskin.environment import metal_effects
 from wptskin.errors import InputError
 from wptskin.iotools import read_design
+from wptskin.link.environment import metal_effects
 
 MOTORS = '''
 [[metal]]
@@ -89,7 +89,7 @@ def test_bad_metal_tables(tmp_path, old, new, message, base):
 
 
 def test_width_and_pipe_studies(tmp_path, base):
-    from wptskin.environment import pipe_study, width_study
+    from wptskin.link.environment import pipe_study, width_study
 
     pipe = '''
 [[metal]]
@@ -117,8 +117,8 @@ cells = 6
 
 
 def test_ferrite_sheet_recovers_most_of_what_a_metal_plane_costs(kanada):
-    from wptskin.environment import ferrite_study
     from wptskin.errors import WptskinWarning
+    from wptskin.link.environment import ferrite_study
 
     # The stacked TX's step between its turns is not parallel to the surface: warned.
     with pytest.warns(WptskinWarning, match="not parallel to the surface"):

@@ -1,4 +1,4 @@
-"""Tests of wptskin.extract: one-port and two-port extraction, fits, masking, real data.
+"""Tests of wptskin.measure.extract: one-port and two-port extraction, fits, masking, real data.
 
 Synthetic networks are built as skrf.Network objects from a Z computed here, so values
 must come back to rounding error (rtol 1e-12, a few operations on doubles). The real
@@ -17,7 +17,8 @@ import skrf
 
 from wptskin.circuit import max_efficiency_z
 from wptskin.errors import InputError, WptskinWarning
-from wptskin.extract import (
+from wptskin.iotools import read_touchstone
+from wptskin.measure.extract import (
     OnePortResult,
     TwoPortResult,
     at_frequency,
@@ -27,7 +28,6 @@ from wptskin.extract import (
     two_port,
     zero_crossings,
 )
-from wptskin.iotools import read_touchstone
 
 L1, L2, K, R1, R2 = 2.5e-6, 2.1e-6, 0.073, 1.5, 0.7
 M = K * math.sqrt(L1 * L2)

@@ -10,7 +10,8 @@ import pytest
 
 from wptskin.cli import main
 from wptskin.errors import InputError
-from wptskin.ingest import (
+from wptskin.iotools.export import write_touchstone
+from wptskin.measure.ingest import (
     DRIVE_NOTE,
     SPECTRUM_COLUMNS,
     SUMMARY_COLUMNS,
@@ -20,7 +21,6 @@ from wptskin.ingest import (
     spectrum_rows,
     summary_rows,
 )
-from wptskin.iotools.export import write_touchstone
 
 
 @pytest.fixture(scope="module")
@@ -140,7 +140,7 @@ def test_coil_ports_give_the_coils_l_k_and_q(tmp_path, kanada, kanada_link):
     # capacitance comes out of L and Q, leaving the coils' own values (model: exact).
     from wptskin.iotools.sidecar import Sidecar, write_sidecar
     from wptskin.link import coil_parameters
-    from wptskin.ports import port_impedance
+    from wptskin.measure.ports import port_impedance
 
     design, link = kanada, kanada_link
     f = np.linspace(5.5e6, 8e6, 101)

@@ -219,7 +219,7 @@ def test_a_bent_coil_keeps_its_winding_s_resistance(name, radius, root):
     differs by at most 0.4 % at the tightest bend of each design's bending study
     (seen: 0.32 % on the paper's TX in a 3 cm C, 0.12 % on the short design's S).
     """
-    from wptskin.bending import shape_chain
+    from wptskin.link.bending import shape_chain
 
     design = read_design(root / "coil_designs" / name)
     straight = Link.from_design(design)

@@ -14,14 +14,14 @@ import shutil
 import numpy as np
 import pytest
 
-from wptskin.calibrate import efficiency_at_design, measurement_model, measurement_setup
 from wptskin.errors import InputError
 from wptskin.iotools.sidecar import Conditions
 from wptskin.link import coil_parameters
-from wptskin.ports import port_impedance
+from wptskin.measure.calibrate import efficiency_at_design, measurement_model, measurement_setup
+from wptskin.measure.ports import port_impedance
+from wptskin.measure.synthetic import conditions_link, describe_conditions
 from wptskin.report.document import PreItem
 from wptskin.report.measurement_section import measurement_section
-from wptskin.synthetic import conditions_link, describe_conditions
 
 
 @pytest.fixture(scope="module")

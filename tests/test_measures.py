@@ -16,7 +16,7 @@ from scipy.optimize import minimize
 
 from wptskin.errors import InputError
 from wptskin.link import Link, link_summary
-from wptskin.measures import MEASURES, Measure, default_measure, efficiency
+from wptskin.link.measures import MEASURES, Measure, default_measure, efficiency
 
 
 @pytest.fixture(scope="module")

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from wptskin.errors import InputError
-from wptskin.ports import port_impedance, port_indices, port_names
+from wptskin.measure.ports import port_impedance, port_indices, port_names
 
 F = np.linspace(6.0e6, 7.5e6, 7)
 

@@ -9,7 +9,7 @@ from wptskin.circuit.amplifier import fundamental_amplitude
 from wptskin.errors import InputError
 from wptskin.iotools.ngspice import ngspice_available
 from wptskin.link import Link
-from wptskin.power import (
+from wptskin.power.budget import (
     chain_matrix,
     operating_point,
     output_capacitance,
@@ -135,7 +135,7 @@ def test_ngspice_transient_agrees_stage_by_stage(design, supply):
     # the analytic model the fundamental, R_ac || C_j and a sine source. The issue asks
     # for agreement within a few points per stage: we hold each power to 1 point of
     # the input and the rectifier voltages to 2 % (measured: <= 0.4 points, 0.3 %).
-    from wptskin.power_spice import compare_with_spice
+    from wptskin.power.spice import compare_with_spice
 
     rows = compare_with_spice(with_power(design, supply_voltage=supply))
     names = [r.name for r in rows]
@@ -147,7 +147,7 @@ def test_ngspice_transient_agrees_stage_by_stage(design, supply):
 
 
 def test_spice_refuses_what_it_cannot_draw(design):
-    from wptskin.power_spice import chain_circuit
+    from wptskin.power.spice import chain_circuit
 
     budget = operating_point(design)
     metal = dataclasses.replace(Link.from_design(design), halfspace=([(np.inf, 1e6, 1)],
@@ -164,7 +164,7 @@ def test_spice_refuses_what_it_cannot_draw(design):
 
 
 def test_netlist_written_for_the_user(design, tmp_path):
-    from wptskin.power_spice import write_netlist
+    from wptskin.power.spice import write_netlist
 
     path = write_netlist(design, tmp_path / "chain.cir")
     text = path.read_text()

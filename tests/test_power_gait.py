@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from wptskin.errors import InputError
-from wptskin.power_gait import gait_power
+from wptskin.power.gait import gait_power
 
 
 @pytest.fixture(scope="module")

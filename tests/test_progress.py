@@ -5,8 +5,8 @@ import sys
 
 import numpy as np
 
-from wptskin._progress import progress, quiet
 from wptskin.cli import main
+from wptskin.runtime.progress import progress, quiet
 
 
 def test_a_bar_on_a_terminal_none_in_a_pipe_none_when_quiet(monkeypatch, terminal):
@@ -76,9 +76,9 @@ def test_the_first_run_compiles_the_kernels_ahead_with_a_bar(monkeypatch, termin
                                                  "b": lambda: ran.append("b")})
     assert not kernel_cache.kernels_cached()
     shown = terminal()
-    import wptskin._pool
+    import wptskin.runtime.pool
 
-    monkeypatch.setattr(wptskin._pool, "pool_context", lambda preload=(): _no_processes())
+    monkeypatch.setattr(wptskin.runtime.pool, "pool_context", lambda preload=(): _no_processes())
     assert main(["link", str(kanada_path)]) == 0
     assert sorted(ran) == ["a", "b"] and kernel_cache.kernels_cached()
     assert "compiling the inductance kernels" in shown.getvalue()

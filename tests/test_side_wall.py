@@ -6,11 +6,11 @@ import json
 import numpy as np
 import pytest
 
-from wptskin.bending import bending_study, gait_series, posture_result
 from wptskin.cli import main
 from wptskin.errors import InputError, UnitError
 from wptskin.geometry.placement import conform, side_wall
 from wptskin.iotools import read_design
+from wptskin.link.bending import bending_study, gait_series, posture_result
 from wptskin.posture import c_shape, s_shape, straight
 from wptskin.report.marks import Mark
 from wptskin.report.posture_figures import bending_figure

@@ -7,10 +7,10 @@ import numpy as np
 import pytest
 
 from wptskin import studies
+from wptskin.design.specs import StudyOptions
 from wptskin.errors import InputError
 from wptskin.iotools import parse_design, read_design
 from wptskin.posture import s_shape
-from wptskin.specs import StudyOptions
 
 
 @pytest.fixture(scope="module")

@@ -8,10 +8,10 @@ import numpy as np
 import pytest
 
 from wptskin.errors import InputError
-from wptskin.extract import two_port
 from wptskin.iotools import read_design, read_touchstone
 from wptskin.iotools.sidecar import Conditions, read_sidecar
-from wptskin.synthetic import (
+from wptskin.measure.extract import two_port
+from wptskin.measure.synthetic import (
     Experiment,
     experiment_link,
     experiment_ports,

@@ -14,10 +14,10 @@ import pytest
 
 from wptskin.cli import main
 from wptskin.em import inductance_matrix
-from wptskin.environment import loop_for_width, width_study
 from wptskin.errors import InputError
 from wptskin.link import Link
-from wptskin.measures import efficiency
+from wptskin.link.environment import loop_for_width, width_study
+from wptskin.link.measures import efficiency
 
 WIDTHS = (0.02, 0.03, 0.04, 0.05, 0.06, 0.07, 0.08)  # the paper's Fig. 3c
 

@@ -1,8 +1,8 @@
 """The named studies of a design: what the report and ``wptskin study`` run.
 
-Level 3: each study calls the pipelines of :mod:`wptskin.environment`,
-:mod:`wptskin.bending`, :mod:`wptskin.posture`, :mod:`wptskin.synthetic` and
-:mod:`wptskin.power` and returns their data; the report draws them. Every range a study
+Level 3: each study calls the pipelines of :mod:`wptskin.link.environment`,
+:mod:`wptskin.link.bending`, :mod:`wptskin.posture`, :mod:`wptskin.measure.synthetic` and
+:mod:`wptskin.power.budget` and returns their data; the report draws them. Every range a study
 sweeps comes from the design: the design file's ``[studies.NAME]`` table if it gives one,
 else a default derived from the design's own dimensions (the ``*_values`` functions say
 how). The paper's ranges are those of ``coil_designs/kanada2025.toml``, written there.
@@ -13,14 +13,14 @@ how). The paper's ranges are those of ``coil_designs/kanada2025.toml``, written 
   the drive loop, or the TX without one, to the first unit's RX), at TX-RX distances of
   0.5-2 times the design's (default), with and without the motors, and with wood, water
   and each of the design's metal objects near the skin, in the rows
-  :func:`wptskin.ingest.summary_rows` gives for measurements, so that the same tables and
+  :func:`wptskin.measure.ingest.summary_rows` gives for measurements, so that the same tables and
   figures show both;
 - ``bending``: C and S shapes of three radii up to the largest S the body holds, and
   straight, matched and with the straight body's tuning;
 - ``fitting``: the arc-chain fit of a serpenoid of the body's length against the number
   of segments, four counts from the design's unit count less one;
 - ``gait``: coupling and efficiency over a serpentine cycle;
-- ``power``: the power budget (:mod:`wptskin.power`) and, with a ``[reference]`` input
+- ``power``: the power budget (:mod:`wptskin.power.budget`) and, with a ``[reference]`` input
   power, the supply that draws it.
 """
 
@@ -32,13 +32,13 @@ from types import SimpleNamespace
 
 import numpy as np
 
-from wptskin import bending, environment
 from wptskin.design import Design, Winding
 from wptskin.errors import InputError
-from wptskin.extract import two_port
 from wptskin.iotools.sidecar import Conditions
-from wptskin.ports import port_impedance
-from wptskin.synthetic import NON_METALS, Experiment, experiment_link, experiment_ports
+from wptskin.link import bending, environment
+from wptskin.measure.extract import two_port
+from wptskin.measure.ports import port_impedance
+from wptskin.measure.synthetic import NON_METALS, Experiment, experiment_link, experiment_ports
 
 __all__ = ["STUDIES", "width_values", "distance_values", "bending_values", "width",
            "experiments", "experiment_rows", "bending_rows", "fitting", "gait", "power",
@@ -117,13 +117,13 @@ def width(design: Design, measure="pair_direct"):
     design : Design
         The design.
     measure : Measure or str, optional
-        The measure (:mod:`wptskin.measures`); default ``"pair_direct"``, the paper's
+        The measure (:mod:`wptskin.link.measures`); default ``"pair_direct"``, the paper's
         (FEKO, Fig. 3c): the first unit's RX alone, the TX port driven.
 
     Returns
     -------
     WidthStudy
-        :func:`wptskin.environment.width_study` over :func:`width_values` with the
+        :func:`wptskin.link.environment.width_study` over :func:`width_values` with the
         design's ``under_units`` metal (the motors), else all its metal; without metal
         the "with" values are NaN.
     """
@@ -163,9 +163,9 @@ def experiments(design: Design, group: str) -> list[Experiment]:
 def experiment_rows(design: Design, group: str) -> list[dict]:
     """The model's prediction of a VNA experiment (:func:`experiments`), as ingest rows.
 
-    Each row has the keys :func:`wptskin.ingest.experiment_groups` and the experiment
+    Each row has the keys :func:`wptskin.measure.ingest.experiment_groups` and the experiment
     figures use (``file`` is the case's name, ``synthetic`` False, errors NaN): the
-    maximum efficiency of the two-port of :func:`wptskin.synthetic.experiment_ports` at
+    maximum efficiency of the two-port of :func:`wptskin.measure.synthetic.experiment_ports` at
     the design frequency.
     """
     f0 = np.array([design.frequency])
@@ -183,7 +183,7 @@ def experiment_rows(design: Design, group: str) -> list[dict]:
 
 
 def bending_rows(design: Design):
-    """:func:`wptskin.bending.bending_study` over :func:`bending_values` (StudyRow list).
+    """:func:`wptskin.link.bending.bending_study` over :func:`bending_values` (StudyRow list).
 
     The coils are where the design puts them (``[layout] placement``); on a side wall,
     every bend is evaluated with the wall on its convex and on its concave side
@@ -219,7 +219,7 @@ def fitting(design: Design):
 def gait(design: Design):
     """Coupling and efficiency over a serpentine cycle: (phases, results).
 
-    :func:`wptskin.bending.gait_series` with ``[studies.gait]`` ``steps`` (default 16)
+    :func:`wptskin.link.bending.gait_series` with ``[studies.gait]`` ``steps`` (default 16)
     and ``alpha0`` (default :data:`DEFAULT_ALPHA0`).
     """
     options = design.study("gait")
@@ -236,7 +236,7 @@ def power(design: Design):
         None without a ``[power]`` table; the second item is None without a
         ``[reference] input_power`` or if no supply in range draws it.
     """
-    from wptskin.power import operating_point, supply_for_power
+    from wptskin.power.budget import operating_point, supply_for_power
 
     if design.power is None:
         return None

@@ -6,7 +6,7 @@ The paper's bending study (Fig. 6b): the body bent into a C (one half-circle) or
 opposite half-circles) of radius 3, 6 and 9 cm, centred on the first joint unit. The TX
 follows the skin along the backbone and each RX rides on its joint unit, so the change in
 coupling is small; what the bend does change is the TX's inductance, which detunes the
-capacitors chosen for the straight body. :func:`wptskin.bending.bending_study` evaluates
+capacitors chosen for the straight body. :func:`wptskin.link.bending.bending_study` evaluates
 every posture and :func:`wptskin.report.posture_figures.bending_figure` draws it.
 """
 
@@ -18,8 +18,8 @@ every posture and :func:`wptskin.report.posture_figures.bending_figure` draws it
 
 from _gallery import ROOT, show
 
-from wptskin.bending import bending_study
 from wptskin.iotools import read_design
+from wptskin.link.bending import bending_study
 from wptskin.report.posture_figures import bending_figure
 from wptskin.studies import bending_values
 

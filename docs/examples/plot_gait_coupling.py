@@ -4,7 +4,7 @@ Coupling over a serpentine gait
 
 The snake moves by serpentine locomotion: the body follows a serpenoid curve (winding
 angle 0.7 rad, as in the paper) that travels along it over one gait cycle.
-:func:`wptskin.bending.gait_series` fits the paper's variable-length arc model to each
+:func:`wptskin.link.bending.gait_series` fits the paper's variable-length arc model to each
 posture, places the TX on the bent skin and every RX on its joint unit, and evaluates the
 link; :func:`wptskin.report.posture_figures.gait_figure` draws the coupling and the
 efficiencies over the cycle.
@@ -19,8 +19,8 @@ efficiencies over the cycle.
 import numpy as np
 from _gallery import ROOT, show
 
-from wptskin.bending import gait_series
 from wptskin.iotools import read_design
+from wptskin.link.bending import gait_series
 from wptskin.report.posture_figures import gait_figure
 
 design = read_design(ROOT / "coil_designs" / "kanada2025.toml")

@@ -11,7 +11,7 @@ RX, the TX resonator closed by its capacitor.
 
 The file is read with :func:`wptskin.iotools.read_touchstone`, the motor-free model of
 ``coil_designs/kanada2025.toml`` is fitted to it with
-:func:`wptskin.calibrate.fit_calibration`, and
+:func:`wptskin.measure.calibrate.fit_calibration`, and
 :func:`wptskin.report.measurement_figures.overlay_figure` draws both models over the data.
 """
 
@@ -26,12 +26,12 @@ from types import SimpleNamespace
 import numpy as np
 from _gallery import ROOT, show
 
-from wptskin.calibrate import fit_calibration
-from wptskin.extract import at_frequency, two_port
 from wptskin.iotools import read_design, read_touchstone
 from wptskin.iotools.sidecar import read_sidecar, sidecar_path
 from wptskin.link import Link
-from wptskin.ports import port_impedance
+from wptskin.measure.calibrate import fit_calibration
+from wptskin.measure.extract import at_frequency, two_port
+from wptskin.measure.ports import port_impedance
 from wptskin.report.measurement_figures import overlay_figure
 
 design = read_design(ROOT / "coil_designs" / "kanada2025.toml")

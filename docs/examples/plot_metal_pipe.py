@@ -8,8 +8,8 @@ stainless pipe of 3 cm diameter and 1 mm wall, 30 cm long, lying along the body 
 unit 1 with its axis 2 cm above the TX. The pipe's surface is meshed, its eddy currents
 are solved with the same Neumann machinery as the coils, and they are reduced into the
 coils' impedance matrix; the tuning capacitors stay those chosen without metal.
-:func:`wptskin.environment.metal_effects` gives L, R, k, the resonance shift and the
-efficiency with and without the pipe; :func:`wptskin.environment.pipe_study` moves it.
+:func:`wptskin.link.environment.metal_effects` gives L, R, k, the resonance shift and the
+efficiency with and without the pipe; :func:`wptskin.link.environment.pipe_study` moves it.
 """
 
 # %%
@@ -24,8 +24,8 @@ import matplotlib.pyplot as plt
 import numpy as np
 from _gallery import ROOT
 
-from wptskin.environment import metal_effects, pipe_study
 from wptskin.iotools import read_design
+from wptskin.link.environment import metal_effects, pipe_study
 
 design = read_design(ROOT / "coil_designs" / "kanada2025_metal.toml")
 

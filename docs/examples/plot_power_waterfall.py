@@ -4,7 +4,7 @@ Power budget: from the supply to the joint units
 
 Where every watt goes, from the DC supply through the class-D amplifier, the drive loop,
 the TX and the receivers, to each joint unit's rectifier, regulator and load.
-:func:`wptskin.power.operating_point` solves the chain self-consistently (each regulator
+:func:`wptskin.power.budget.operating_point` solves the chain self-consistently (each regulator
 draws the current its load needs, the link sets the rectifier voltages) with the parts of
 the design's ``[power]`` table (the paper's EPC9065 amplifier, PMEG6010 diodes,
 MIC29150-5.0 regulators; typical datasheet values), and
@@ -20,7 +20,7 @@ MIC29150-5.0 regulators; typical datasheet values), and
 from _gallery import ROOT, show
 
 from wptskin.iotools import read_design
-from wptskin.power import operating_point, supply_for_power
+from wptskin.power.budget import operating_point, supply_for_power
 from wptskin.report.power_figures import budget_text, waterfall_figure
 
 design = read_design(ROOT / "coil_designs" / "kanada2025.toml")
@@ -47,7 +47,7 @@ fig = show(waterfall_figure(budget))
 # %%
 # The supply that draws the paper's 7.6 W
 # ---------------------------------------
-# :func:`wptskin.power.supply_for_power` finds the supply voltage at which the chain
+# :func:`wptskin.power.budget.supply_for_power` finds the supply voltage at which the chain
 # draws a given power. The same 3.6 W arrive there, and the DC-to-DC efficiency is
 # close to the paper's ratio of 3.6 W out to 7.6 W in.
 

@@ -4,10 +4,10 @@ Efficiency against the TX width
 
 The paper's Fig. 3c: the maximum efficiency of one TX-RX pair as a two-port (the TX port
 driven, the other receivers removed: the ``pair_direct`` measure of
-:mod:`wptskin.measures`, the paper's FEKO set-up, which has no drive loop), as the TX coil
+:mod:`wptskin.link.measures`, the paper's FEKO set-up, which has no drive loop), as the TX coil
 is made wider or narrower, without and with the joint units' motors (stainless 2 cm cubes
 5 mm below every RX, as ``coil_designs/kanada2025_metal.toml`` assumes).
-:func:`wptskin.environment.width_study` runs the study (the report's
+:func:`wptskin.link.environment.width_study` runs the study (the report's
 :func:`wptskin.studies.width` runs it over the design's ``[studies.width]`` values) and
 :func:`wptskin.report.study_figures.width_figure` draws it.
 """
@@ -20,8 +20,8 @@ is made wider or narrower, without and with the joint units' motors (stainless 2
 
 from _gallery import ROOT, show
 
-from wptskin.environment import width_study
 from wptskin.iotools import read_design
+from wptskin.link.environment import width_study
 from wptskin.report.study_figures import width_figure
 
 design = read_design(ROOT / "coil_designs" / "kanada2025_metal.toml")

@@ -19,7 +19,7 @@ from wptskin.optimise import (
     weakest_unit_power,
     worst_gait_efficiency,
 )
-from wptskin.power import operating_point
+from wptskin.power.budget import operating_point
 from wptskin.sweep.parameters import apply_parameters
 
 
@@ -101,7 +101,7 @@ def test_motors_objective_needs_under_units_metal(design):
 
 def test_efficiency_objectives_take_a_named_measure(design):
     from wptskin.link import Link
-    from wptskin.measures import efficiency
+    from wptskin.link.measures import efficiency
 
     link = Link.from_design(design)
     # default: as the design is driven (through its drive loop, all receivers)

@@ -10,9 +10,9 @@ from pathlib import Path
 import pytest
 
 from wptskin.cli import main
+from wptskin.design.specs import StudyOptions
 from wptskin.iotools import read_design
 from wptskin.report.build import assumptions, write_design_report
-from wptskin.specs import StudyOptions
 
 KANADA = Path(__file__).parents[2] / "coil_designs" / "kanada2025.toml"
 _spec = importlib.util.spec_from_file_location(

@@ -93,7 +93,7 @@ def test_experiment_figures():
 def test_spectra_figure_skips_one_ports():
     from types import SimpleNamespace
 
-    from wptskin.extract import one_port, two_port
+    from wptskin.measure.extract import one_port, two_port
 
     files = [SimpleNamespace(path="a.s2p", result=two_port(SimpleNamespace(f=F, z=pair()))),
              SimpleNamespace(path="b.s1p", result=one_port(SimpleNamespace(

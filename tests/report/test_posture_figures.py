@@ -59,7 +59,7 @@ def test_obstacle_figure_marks_held_section_and_resets(tmp_path):
 
 
 def test_posture_bending_and_gait_figures(kanada):
-    from wptskin.bending import bending_study, gait_series, shape_chain
+    from wptskin.link.bending import bending_study, gait_series, shape_chain
     from wptskin.report.posture_figures import bending_figure, gait_figure, posture_figure
 
     chain = shape_chain(kanada, "C", 0.06)

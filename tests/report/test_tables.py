@@ -58,7 +58,7 @@ def test_inductance_table_rows(kanada):
 
 
 def test_the_bending_table_names_its_measures_and_gives_the_pair_direct_minimum(kanada):
-    from wptskin.bending import bending_study
+    from wptskin.link.bending import bending_study
     from wptskin.report.tables import study_table
 
     rows = bending_study(kanada, (0.06,))

@@ -22,7 +22,7 @@ Junction capacitance: while the input voltage swings between its two levels all 
 diodes are off and the input sees their capacitances, two pairs of two in series, C_j in
 all at the mean reverse voltage V_dc / 2. To first order it appears as a capacitance C_j
 in parallel with R_ac (the charge it takes near each current zero is that of C_j swung
-through 2 (V_dc + 2 v_d)); the ngspice comparison (:mod:`wptskin.power_spice`) shows how
+through 2 (V_dc + 2 v_d)); the ngspice comparison (:mod:`wptskin.power.spice`) shows how
 good that is.
 """
 

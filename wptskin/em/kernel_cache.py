@@ -50,7 +50,7 @@ def _stamp_file() -> Path:
     beside = Path(__file__).parent / "__pycache__"
     if os.access(beside if beside.exists() else beside.parent, os.W_OK):
         return beside / "wptskin-kernels.json"
-    from wptskin._cache import cache_dir
+    from wptskin.runtime.cache import cache_dir
 
     return cache_dir() / "wptskin-kernels.json"
 
@@ -110,15 +110,15 @@ def compile_kernels(progress: bool = True) -> float:
 
     Notes
     -----
-    Each group runs in its own worker process (:func:`wptskin._pool.pool_context`);
+    Each group runs in its own worker process (:func:`wptskin.runtime.pool.pool_context`);
     numba writes what it compiles to its disk cache, from which this process and every
     later one load it. If the workers cannot start, the groups run here, one after the
     other, as a first use would.
     """
     from concurrent.futures import ProcessPoolExecutor, as_completed
 
-    from wptskin._pool import pool_context
-    from wptskin._progress import progress as progress_bar
+    from wptskin.runtime.pool import pool_context
+    from wptskin.runtime.progress import progress as progress_bar
 
     start = time.perf_counter()
     bar = progress_bar(None, "compiling kernels (first run)", "group", total=len(GROUPS),

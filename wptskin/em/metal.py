@@ -67,13 +67,13 @@ import scipy.sparse
 from scipy.sparse.csgraph import breadth_first_order
 
 from wptskin import _validate
-from wptskin._cache import cached
 from wptskin.constants import MU0
 from wptskin.em import _arcs, _segments
 from wptskin.em.skin import skin_depth
 from wptskin.errors import InputError
 from wptskin.geometry import Filament
 from wptskin.geometry.bodies import Body
+from wptskin.runtime.cache import cached
 
 __all__ = ["metal_impedance", "solve_metal", "MetalSolution", "surface_impedance",
            "loop_matrix", "SHEETS", "GMD_STRIP"]
@@ -98,7 +98,7 @@ def branch_inductance(seg, radius):
     out = np.empty((e, e))
     starts = range(0, e, _ROWS)
     if e > _PROGRESS_BRANCHES:
-        from wptskin._progress import progress
+        from wptskin.runtime.progress import progress
 
         starts = progress(starts, "metal mesh", "block")
     for lo in starts:
@@ -376,7 +376,7 @@ class _MeshSystem:
     ``f`` [Hz], kept for the last :data:`_FACTORS_KEPT` frequencies asked.
 
     Both L_mm and the modes depend on the bodies' shape alone (nodes, edges, strip
-    widths): they are kept in the disk cache (:func:`wptskin._cache.cached`), so that a
+    widths): they are kept in the disk cache (:func:`wptskin.runtime.cache.cached`), so that a
     later process with the same mesh (another report, the same metal under a new coil)
     reads them instead of assembling and decomposing them again.
     """

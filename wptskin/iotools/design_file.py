@@ -58,7 +58,7 @@ by such terms or by fitted geometry, see :class:`wptskin.design.Calibration`);
 ``ports``, the ``parameters`` to fit, whether ``capacitors`` are in the measured
 terminals, the ``band`` and whether the design's ``metal`` was present; without a
 ``measurement``, the geometry ``parameters`` ``tx.pitch`` / ``rx.pitch`` fitted to the
-measured ``inductance``; see :mod:`wptskin.calibrate`); ``[[metal]]`` (boxes under the
+measured ``inductance``; see :mod:`wptskin.measure.calibrate`); ``[[metal]]`` (boxes under the
 units, plates and pipes; see
 ``coil_designs/kanada2025_metal.toml``); ``[measurements]`` (``files``: Touchstone
 files of these coils, relative to the design file, that its report compares with the
@@ -72,7 +72,7 @@ left out is derived from the design, see :mod:`wptskin.studies`); ``[reference]`
 ``[reference.rx]`` ``inductance``, ``resistance``, ``quality_factor``, ``efficiency`` at
 ``efficiency_distance`` with its ``measure``, ``bending_minimum``,
 ``[reference.object_drops]``, ``input_power``, ``delivered_power``; see
-:class:`wptskin.specs.Reference`); ``design.band`` (the band the link must work across,
+:class:`wptskin.design.specs.Reference`); ``design.band`` (the band the link must work across,
 default the ISM band around the frequency); ``design.proximity`` (the coils' proximity-
 effect model: ``"exact"``, the default, ``"ferreira"`` or ``"none"``; see
 :func:`wptskin.em.ac_resistance`).
@@ -105,6 +105,7 @@ from wptskin.design import (
     Tuning,
     Winding,
 )
+from wptskin.design.specs import STUDY_NAMES, CoilReference, Reference, StudyOptions
 from wptskin.errors import InputError
 from wptskin.geometry import WINDINGS, Conductor, conductor
 from wptskin.geometry.placement import PLACEMENTS, SIDES
@@ -112,7 +113,6 @@ from wptskin.iotools import _schema as s
 from wptskin.iotools._toml_file import convert, parse_toml, read_bytes
 from wptskin.iotools._toml_lines import KeyLines
 from wptskin.iotools.power_tables import PARTS_SCHEMA, POWER_SCHEMA, build_power
-from wptskin.specs import STUDY_NAMES, CoilReference, Reference, StudyOptions
 
 __all__ = ["read_design", "parse_design", "SCHEMA_VERSION", "DESIGN_SCHEMA"]
 

@@ -4,7 +4,7 @@ A measurement ``run7.s2p`` may have ``run7.toml`` beside it::
 
     [measurement]
     description = "TX skin over unit 1, bench"
-    ports = ["drive", "unit 1"]    # the coils on VNA ports 1, 2 (see wptskin.ports)
+    ports = ["drive", "unit 1"]    # the coils on VNA ports 1, 2 (see wptskin.measure.ports)
     capacitors = true              # the tuning capacitors are inside the terminals
     series_capacitance = ["none", "auto"]   # per port: what to take out of L and Q
     synthetic = false              # true: generated from the model, not measured
@@ -25,7 +25,7 @@ Two keys speak of capacitors, with two meanings:
   inside the measured terminals. ``wptskin calibrate`` then adds the design's
   capacitors to the model of the ports (false: the bare coils), and extraction takes no
   capacitor out of a port unless ``series_capacitance`` says so.
-- ``series_capacitance`` is what extraction does per port (:mod:`wptskin.extract`):
+- ``series_capacitance`` is what extraction does per port (:mod:`wptskin.measure.extract`):
   ``"auto"`` (the default where ``capacitors`` is true: fit the series C out of L and Q
   where the port shows a series resonance), ``"fit"`` (fit it, an error where there is
   none), ``"none"`` (keep the effective L = Im Z / omega), or a capacitance with its

@@ -20,12 +20,12 @@ import dataclasses
 
 import numpy as np
 
-from wptskin.bending import gait_series
 from wptskin.design import Design
 from wptskin.errors import InputError
 from wptskin.link import Link
-from wptskin.measures import default_measure, efficiency
-from wptskin.power import operating_point
+from wptskin.link.bending import gait_series
+from wptskin.link.measures import default_measure, efficiency
+from wptskin.power.budget import operating_point
 
 __all__ = ["DENSITY", "conductor_length", "conductor_mass", "worst_gait_efficiency",
            "mean_gait_efficiency", "weakest_unit_power", "dc_efficiency", "link_efficiency",
@@ -105,7 +105,7 @@ def worst_gait_efficiency(design: Design, steps: int = 8) -> float:
     design : Design
         The design.
     steps : int, optional
-        Postures of the cycle (:func:`wptskin.bending.gait_series`).
+        Postures of the cycle (:func:`wptskin.link.bending.gait_series`).
 
     Returns
     -------
@@ -181,8 +181,8 @@ def link_efficiency(design: Design, measure=None) -> float:
     design : Design
         The design (free space: its metal is ignored).
     measure : Measure or str, optional
-        The measure (:mod:`wptskin.measures`); a pair measure takes the first unit's RX.
-        Default: how the design is driven (:func:`~wptskin.measures.default_measure`:
+        The measure (:mod:`wptskin.link.measures`); a pair measure takes the first unit's RX.
+        Default: how the design is driven (:func:`~wptskin.link.measures.default_measure`:
         ``joint_loop`` with a drive loop, else ``joint_direct``).
 
     Returns

@@ -57,13 +57,13 @@ from scipy.optimize import differential_evolution, minimize
 
 import wptskin
 from wptskin import _validate
-from wptskin._pool import pool_context
-from wptskin._progress import progress as progress_bar
 from wptskin.design import Design, design_digest
 from wptskin.errors import FileFormatError, InputError, WptskinError
 from wptskin.iotools._atomic import atomic_path
 from wptskin.optimise.constraints import CONSTRAINTS
 from wptskin.optimise.objectives import COSTS, OBJECTIVES
+from wptskin.runtime.pool import pool_context
+from wptskin.runtime.progress import progress as progress_bar
 from wptskin.sweep.parameters import apply_parameters, check_parameters
 
 __all__ = ["Problem", "Evaluation", "OptimisationResult", "evaluate", "optimise",
@@ -251,7 +251,7 @@ class Problem:
         The objective, its options, the constraints, the penalty and the code (wptskin's
         version and the sha256 of its source).
         """
-        from wptskin._cache import code_digest
+        from wptskin.runtime.cache import code_digest
 
         text = json.dumps({"objective": self.objective_name,
                            "options": self.objective_options,

@@ -13,7 +13,7 @@ from dataclasses import dataclass
 
 from wptskin.design import Design
 from wptskin.errors import InputError
-from wptskin.measures import Measure
+from wptskin.link.measures import Measure
 from wptskin.optimise.constraints import CONSTRAINTS
 from wptskin.optimise.objectives import COSTS, MEASURED_OBJECTIVES, OBJECTIVES
 from wptskin.optimise.pareto import ParetoFront, pareto_front

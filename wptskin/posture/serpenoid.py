@@ -50,11 +50,11 @@ import numpy as np
 from scipy import special
 
 from wptskin import _validate
-from wptskin._cache import cached
-from wptskin._progress import progress
 from wptskin.errors import InputError
 from wptskin.posture.arc_model import displacements_from_arcs
 from wptskin.posture.backbone import ArcChain, chain_points
+from wptskin.runtime.cache import cached
+from wptskin.runtime.progress import progress
 
 __all__ = [
     "serpenoid_curvature",
@@ -773,7 +773,7 @@ def fitting_study(total_length=0.6, quarter_length=0.15, alpha0=0.7,
         lengths[:, -1] = total - lengths[:, :-1].sum(axis=1)   # exact sum
         lengths.setflags(write=False)
         drawn.append(lengths)
-        random.append(cached(  # the costly part: kept on disk (wptskin._cache)
+        random.append(cached(  # the costly part: kept on disk (wptskin.runtime.cache)
             "fitting", (lengths, float(alpha0), float(quarter), phases, n_points, align),
             lambda lengths=lengths: _fit_rmse(lengths, alpha0, quarter, phases, n_points,
                                               align),

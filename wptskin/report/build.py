@@ -22,6 +22,7 @@ import numpy as np
 import wptskin
 from wptskin import studies
 from wptskin.design import Design
+from wptskin.design.specs import StudyOptions
 from wptskin.errors import InputError, WptskinError
 from wptskin.report.document import (
     Document,
@@ -35,7 +36,6 @@ from wptskin.report.document import (
 )
 from wptskin.report.marks import Mark
 from wptskin.report.measurement_section import measurement_section
-from wptskin.specs import StudyOptions
 from wptskin.units import format_quantity
 
 __all__ = ["build_document", "write_design_report", "assumptions", "section", "SECTIONS",
@@ -173,7 +173,7 @@ def _experiment_caption(design: Design, what: str, tuning: str) -> str:
 
 def _experiment_section(memo: _Memo, title: str, group: str, marks, caption: str
                         ) -> Section:
-    from wptskin.ingest import experiment_groups
+    from wptskin.measure.ingest import experiment_groups
     from wptskin.report.measurement_figures import experiment_figure
     from wptskin.report.measurement_tables import experiment_table
 
@@ -259,7 +259,7 @@ def _coils(memo: _Memo) -> Section:
 
 
 def _width(memo: _Memo) -> Section:
-    from wptskin.measures import default_measure
+    from wptskin.link.measures import default_measure
     from wptskin.report.study_figures import width_figure
     from wptskin.report.tables import width_table
 
@@ -392,7 +392,7 @@ def _optimisation(memo: _Memo) -> Section:
     if design.optimise is None:
         return Section("Optimisation", [TextItem("The design file has no [optimise] "
                                                  "table.")])
-    from wptskin import _cache
+    from wptskin.runtime import cache as _cache
 
     # evaluations kept in the user cache: a later report of this design, or of one that
     # differs only in the optimised parameters, replays them
@@ -432,7 +432,7 @@ class _Memo:
         return self.get("summary", lambda: link_summary(self.design, self.link))
 
 
-#: The report's sections in order, by name (the names of :data:`wptskin.specs.STUDY_NAMES`);
+#: The report's sections in order, by name (the names of :data:`wptskin.design.specs.STUDY_NAMES`);
 #: ``wptskin study NAME`` runs one, ``[studies.NAME] enabled = false`` leaves one out.
 SECTIONS = {
     "summary": _summary,
@@ -583,7 +583,7 @@ def build_document(design: Design, progress: bool = True, calibration=(), sectio
 
 def _build(design: Design, progress: bool, calibration, names, workers, renderer):
     """The sections of the report, in order (arguments as :func:`build_document`)."""
-    from wptskin._progress import progress as progress_bar
+    from wptskin.runtime.progress import progress as progress_bar
 
     memo = _Memo(design, workers)
     built = []

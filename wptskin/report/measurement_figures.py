@@ -27,7 +27,7 @@ import numpy as np
 from matplotlib.figure import Figure
 
 from wptskin.errors import InputError
-from wptskin.extract import DESIGN_FREQUENCY, two_port
+from wptskin.measure.extract import DESIGN_FREQUENCY, two_port
 from wptskin.report.marks import Mark
 from wptskin.report.study_figures import draw_marks, zoom_efficiency
 
@@ -159,9 +159,9 @@ def experiment_figure(group: str, rows: list[dict], title: str = "",
     Parameters
     ----------
     group : {"distance", "bending", "objects"}
-        The experiment (:func:`wptskin.ingest.experiment_groups`).
+        The experiment (:func:`wptskin.measure.ingest.experiment_groups`).
     rows : list of dict
-        Its summary rows (:func:`wptskin.ingest.summary_rows`).
+        Its summary rows (:func:`wptskin.measure.ingest.summary_rows`).
     title : str, optional
         The figure's title (default: the experiment's).
     marks : sequence of Mark, optional
@@ -262,7 +262,7 @@ def spectra_figure(files, labels=None) -> Figure:
     Parameters
     ----------
     files : sequence of IngestedFile
-        From :func:`wptskin.ingest.ingest`; one-port files are skipped.
+        From :func:`wptskin.measure.ingest.ingest`; one-port files are skipped.
     labels : sequence of str, optional
         Legend labels (default: the file names).
 

@@ -25,13 +25,17 @@ def measurement_section(design: Design, link) -> Section:
     -------
     Section
         For each file, the overlay of the measurement on the model of the conditions its
-        sidecar gives (:func:`wptskin.calibrate.measurement_model`: distance, posture,
+        sidecar gives (:func:`wptskin.measure.calibrate.measurement_model`: distance, posture,
         object, joint units with their motors), and a line with the maximum efficiency
         at the design frequency measured and modelled, the conditions modelled and what
         the model leaves out of them.
     """
-    from wptskin.calibrate import efficiency_at_design, measurement_model, measurement_setup
-    from wptskin.ports import port_impedance
+    from wptskin.measure.calibrate import (
+        efficiency_at_design,
+        measurement_model,
+        measurement_setup,
+    )
+    from wptskin.measure.ports import port_impedance
     from wptskin.report.measurement_figures import overlay_figure
 
     items = []

@@ -123,7 +123,7 @@ def experiment_table(group: str, rows) -> Table:
     Parameters
     ----------
     group : {"distance", "bending", "objects"}
-        The experiment (:func:`wptskin.ingest.experiment_groups`).
+        The experiment (:func:`wptskin.measure.ingest.experiment_groups`).
     rows : list of dict
         Its summary rows.
 

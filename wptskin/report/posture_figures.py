@@ -240,7 +240,7 @@ def bending_figure(rows, design, marks: Sequence[Mark] = ()) -> Figure:
     Parameters
     ----------
     rows : list of StudyRow
-        From :func:`wptskin.bending.bending_study` ("straight" first; with a side wall,
+        From :func:`wptskin.link.bending.bending_study` ("straight" first; with a side wall,
         rows for its convex and concave sides, ``StudyRow.side``).
     design : Design
         The design.
@@ -329,7 +329,7 @@ def gait_figure(phases, results, design) -> Figure:
     phases : ndarray
         omega t of each posture [rad].
     results : list of PostureResult
-        From :func:`wptskin.bending.gait_series`.
+        From :func:`wptskin.link.bending.gait_series`.
     design : Design
         The design.
 

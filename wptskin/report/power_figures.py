@@ -15,7 +15,7 @@ _LOSS, _GAIN, _TOTAL = "#b5651d", "#2e8b57", "#1f5fa8"
 
 
 def budget_text(budget, title: str) -> str:
-    """The waterfall of a :class:`~wptskin.power.PowerBudget` as aligned text."""
+    """The waterfall of a :class:`~wptskin.power.budget.PowerBudget` as aligned text."""
     rows = budget.stages()
     supply = rows[0][1]
     width = max(len(name) for name, _ in rows)
@@ -38,7 +38,7 @@ def waterfall_figure(budget, title: str = "") -> Figure:
     Parameters
     ----------
     budget : PowerBudget
-        From :func:`wptskin.power.operating_point`.
+        From :func:`wptskin.power.budget.operating_point`.
     title : str, optional
         The figure's title.
 
@@ -83,7 +83,7 @@ def gait_power_figure(result, title: str = "") -> Figure:
     Parameters
     ----------
     result : GaitPower
-        From :func:`wptskin.power_gait.gait_power`.
+        From :func:`wptskin.power.gait.gait_power`.
     title : str, optional
         The figure's title.
 

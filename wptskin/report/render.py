@@ -7,7 +7,7 @@ out each figure's layout as the PDF will draw it, so that the PDF's drawing need
 
 - :func:`png` draws a figure as PNG bytes, in this process.
 - :class:`FigureRenderer` renders submitted figures in a worker process
-  (:func:`wptskin._pool.pool_context`): :meth:`~FigureRenderer.submit` a figure as
+  (:func:`wptskin.runtime.pool.pool_context`): :meth:`~FigureRenderer.submit` a figure as
   soon as it is finished, take :meth:`PendingRendering.result` when it is needed. It
   falls back to this process when the pool cannot start, when a figure cannot be
   pickled, or when ``WPTSKIN_RENDER_WORKERS=0``; the bytes are the same either way.
@@ -269,7 +269,7 @@ def render_workers(workers: int | None = None) -> int:
 
     ``workers`` if given, else ``WPTSKIN_RENDER_WORKERS`` if set, else 1 where this
     process may run on two cores or more and can start the worker by ``fork`` (it runs
-    one thread: :func:`wptskin._pool.pool_context`), and 0 (render here) otherwise:
+    one thread: :func:`wptskin.runtime.pool.pool_context`), and 0 (render here) otherwise:
     on one core a worker only adds the cost of sending it the figures, and one started
     by ``forkserver`` or ``spawn`` imports matplotlib first (a second or more).
 
@@ -304,7 +304,7 @@ def _cores() -> int:
 
 def _forks() -> bool:
     """Whether a worker would be started by ``fork`` (at once, with this process's modules)."""
-    from wptskin._pool import pool_context
+    from wptskin.runtime.pool import pool_context
 
     return pool_context().get_start_method() == "fork"
 
@@ -379,7 +379,7 @@ class FigureRenderer:
 
     Notes
     -----
-    The worker starts from :func:`wptskin._pool.pool_context` (``fork`` when this
+    The worker starts from :func:`wptskin.runtime.pool.pool_context` (``fork`` when this
     process runs one thread, else ``forkserver`` or ``spawn``). A figure goes to it
     pickled (about 10 ms for one of the report's); the PNG bytes are identical to
     :func:`png` in this process. Figures are rendered here instead, at :meth:`submit`,
@@ -396,7 +396,7 @@ class FigureRenderer:
         self._executor: ProcessPoolExecutor | None = None
         count = render_workers(workers)
         if count:
-            from wptskin._pool import pool_context
+            from wptskin.runtime.pool import pool_context
 
             try:
                 context = pool_context(("wptskin.report.render",))

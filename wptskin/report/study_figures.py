@@ -6,8 +6,8 @@ Uses matplotlib's object API (no pyplot). Also the helpers the study figures sha
 
 Examples
 --------
->>> from wptskin.environment import WidthPoint, WidthStudy
->>> from wptskin.measures import Measure
+>>> from wptskin.link.environment import WidthPoint, WidthStudy
+>>> from wptskin.link.measures import Measure
 >>> from wptskin.report.marks import Mark
 >>> study = WidthStudy(Measure("pair_direct"), "unit 1", ("motors",), None, tuple(
 ...     WidthPoint(*row) for row in [(0.02, 0.72, 0.70), (0.04, 0.78, 0.77),

@@ -20,8 +20,8 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from wptskin.design import Design, Winding
+from wptskin.design.specs import Reference
 from wptskin.em.wire import dc_resistance
-from wptskin.specs import Reference
 from wptskin.units import SI_UNITS, format_quantity, ureg
 
 if TYPE_CHECKING:  # the link (numba, scipy) is not loaded for a design's summary
@@ -332,7 +332,7 @@ def study_table(names, results, design: Design, title: str) -> Table:
     names : sequence of str
         One column name per posture; the first is the reference (straight) posture.
     results : sequence of PostureResult
-        From :func:`wptskin.bending.posture_result` (or a study of them).
+        From :func:`wptskin.link.bending.posture_result` (or a study of them).
     design : Design
         The design.
     title : str
@@ -381,7 +381,7 @@ def width_table(study, design: Design) -> Table:
     Parameters
     ----------
     study : WidthStudy
-        From :func:`wptskin.environment.width_study` (:func:`wptskin.studies.width`).
+        From :func:`wptskin.link.environment.width_study` (:func:`wptskin.studies.width`).
     design : Design
         The design.
 
@@ -426,7 +426,7 @@ def metal_table(effects, design: Design) -> Table:
     Parameters
     ----------
     effects : list of MetalEffect
-        From :func:`wptskin.environment.metal_effects` ("no metal" first).
+        From :func:`wptskin.link.environment.metal_effects` ("no metal" first).
     design : Design
         The design.
 

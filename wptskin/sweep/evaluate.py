@@ -16,7 +16,7 @@ The default outputs (:data:`OUTPUTS`), from :func:`wptskin.link.link_summary`:
   proximity effect, calibration applied;
 - ``coupling`` [1], ``("unit",)``: k between the TX and each RX;
 - ``pair_efficiency`` [1], ``("unit",)``: maximum efficiency of the TX with each RX
-  alone, the measure ``pair_direct`` (:mod:`wptskin.measures`);
+  alone, the measure ``pair_direct`` (:mod:`wptskin.link.measures`);
 - ``joint_efficiency`` [1], ``()``: the maximum total efficiency into all RX together,
   ``joint_loop`` if the design has a drive loop, else ``joint_direct``
   (:attr:`~wptskin.link.LinkSummary.best_joint_efficiency`);

@@ -46,12 +46,12 @@ import xarray as xr
 
 import wptskin
 from wptskin import _validate
-from wptskin._pool import pool_context
-from wptskin._progress import progress as progress_bar
 from wptskin.design import Design, design_digest
 from wptskin.errors import FileFormatError, InputError, WptskinError, WptskinWarning
 from wptskin.iotools import read_design
 from wptskin.iotools._atomic import atomic_path
+from wptskin.runtime.pool import pool_context
+from wptskin.runtime.progress import progress as progress_bar
 from wptskin.sweep.evaluate import OUTPUT_INFO, OUTPUTS, evaluate_design
 from wptskin.sweep.grid import Grid
 from wptskin.sweep.parameters import (

@@ -25,11 +25,11 @@ import numpy as np
 
 from wptskin import _validate
 from wptskin.circuit.parts import Battery, BatteryManager, ClassDAmplifier, Diode, LinearRegulator
+from wptskin.design.specs import STUDY_NAMES, Reference, StudyOptions
 from wptskin.errors import InputError
 from wptskin.geometry import WINDINGS, Conductor, Filament, rectangular_winding
 from wptskin.geometry.bodies import box, cylinder, plate
 from wptskin.geometry.placement import PLACEMENTS, SIDES, conform, place_rigid, side_wall
-from wptskin.specs import STUDY_NAMES, Reference, StudyOptions
 
 __all__ = ["Winding", "JointUnit", "Tuning", "Calibration", "DriveLoop", "Metal", "Design",
            "COMPENSATIONS", "METAL_KINDS", "design_digest"]
@@ -313,7 +313,7 @@ class OptimiseSpec:
     samples : int
         Designs sampled for the Pareto front.
     measure : str or None
-        The measure of an efficiency objective (:mod:`wptskin.measures`, e.g.
+        The measure of an efficiency objective (:mod:`wptskin.link.measures`, e.g.
         ``"pair_direct"``); None: how the design is driven.
     """
 
@@ -329,7 +329,7 @@ class OptimiseSpec:
     measure: str | None = None
 
 
-#: The parameter groups a calibration fit may free (:mod:`wptskin.calibrate`): terms
+#: The parameter groups a calibration fit may free (:mod:`wptskin.measure.calibrate`): terms
 #: added to the model (an extra resistance and a series inductance per coil, a k scale, a
 #: distance offset, the tuning capacitances), then the design keys whose values are
 #: fitted, the geometry itself (:data:`GEOMETRY_PARAMETERS`).
@@ -562,9 +562,9 @@ class Design:
         SHA-256 of that file's bytes, for provenance.
     fit : FitRequest or None, optional
         A measurement to calibrate the model to before it is used
-        (:func:`wptskin.calibrate.calibrated_design`).
+        (:func:`wptskin.measure.calibrate.calibrated_design`).
     power : PowerSpec or None, optional
-        The power chain (:mod:`wptskin.power`).
+        The power chain (:mod:`wptskin.power.budget`).
     measurements : tuple of str, optional
         Touchstone files of this design's coils (paths resolved against the design file),
         compared with the model in its report.

@@ -2,7 +2,7 @@
 
 Level 3. Each Touchstone file is read with :func:`~wptskin.iotools.read_touchstone`, its
 sidecar (:mod:`wptskin.iotools.sidecar`) gives the conditions, and
-:mod:`wptskin.extract` gives L, k, Q, the maximum efficiency and the optimal load, with
+:mod:`wptskin.measure.extract` gives L, k, Q, the maximum efficiency and the optimal load, with
 values at the design frequency from local fits. :func:`summary_rows` and
 :func:`spectrum_rows` turn the result into tidy tables (one observation per row) and
 :func:`experiment_groups` sorts the files into the paper's three experiments by what
@@ -22,11 +22,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from wptskin import _validate, extract
+from wptskin import _validate
 from wptskin._display import Display
 from wptskin.errors import InputError, WptskinWarning
 from wptskin.iotools import read_touchstone
 from wptskin.iotools.sidecar import Sidecar, read_sidecar, sidecar_path
+from wptskin.measure import extract
 
 __all__ = ["IngestedFile", "ingest", "capacitor_settings", "summary_rows", "spectrum_rows",
            "experiment_groups", "SUMMARY_COLUMNS", "SPECTRUM_COLUMNS"]
@@ -43,7 +44,7 @@ class IngestedFile(Display):
     sidecar : Sidecar
         Its tags (an empty Sidecar with ``path`` None if it has none).
     result : OnePortResult or TwoPortResult
-        Extracted parameters versus frequency (:mod:`wptskin.extract`).
+        Extracted parameters versus frequency (:mod:`wptskin.measure.extract`).
     point : PointEstimate or None
         The values at the design frequency, or None if it is outside the band.
     warnings : tuple of str
@@ -69,7 +70,7 @@ def ingest(paths, frequency=extract.DESIGN_FREQUENCY, window: int = 11,
     frequency : float, optional
         The design frequency [Hz] for the point values (default 6.78 MHz).
     window : int, optional
-        Points in each local fit (:func:`wptskin.extract.at_frequency`).
+        Points in each local fit (:func:`wptskin.measure.extract.at_frequency`).
     progress : bool, optional
         Show a progress bar on stderr.
     capacitance : None, str or sequence, optional
@@ -86,7 +87,7 @@ def ingest(paths, frequency=extract.DESIGN_FREQUENCY, window: int = 11,
     Notes
     -----
     ``"auto"`` fits a series capacitor out of L and Q at each port where
-    :func:`wptskin.extract.series_resonance` finds a series resonance anywhere in the
+    :func:`wptskin.measure.extract.series_resonance` finds a series resonance anywhere in the
     measured band (Im Z rising through zero, a series R-L-C describing the port around
     it), unless the sidecar says ``capacitors = false`` or names the port "drive"; other
     ports keep the effective L = Im Z / omega. ``"fit"`` fits around the port's series
@@ -100,7 +101,7 @@ def ingest(paths, frequency=extract.DESIGN_FREQUENCY, window: int = 11,
         For the first file or sidecar that cannot be read (naming it), a file with more
         than two ports, or settings that do not match its ports.
     """
-    from wptskin._progress import progress as progress_bar
+    from wptskin.runtime.progress import progress as progress_bar
 
     paths = list(paths)
     if not paths:
@@ -240,7 +241,7 @@ def summary_rows(files) -> list[dict]:
     and NaN for numbers; the columns are :data:`SUMMARY_COLUMNS`. Ports with a series
     resonance have their series capacitance fitted out of L and Q (see :func:`ingest`):
     ``c1``, ``c2`` are the capacitances taken out [F] (NaN: none) and ``l1_note``,
-    ``l2_note`` say what L1, L2 are (:func:`wptskin.extract.inductance_note`).
+    ``l2_note`` say what L1, L2 are (:func:`wptskin.measure.extract.inductance_note`).
 
     With a port on the drive loop, both ports see the TX resonator (its reflected
     impedance is in Z11 and Z22): L, C, Q and k of either side are not coil values and

@@ -1,6 +1,6 @@
 """The analytic power budget checked against an ngspice transient of the same chain.
 
-Level 3. :func:`chain_circuit` writes the operating point of :func:`wptskin.power.
+Level 3. :func:`chain_circuit` writes the operating point of :func:`wptskin.power.budget.
 operating_point` as a :class:`~wptskin.iotools.spice_chain.ChainCircuit`: the switching
 bridge with its on-resistance, the coils as coupled inductors (K lines) with their
 resistances and series capacitors (the amplifier's output capacitor on the drive loop),
@@ -30,7 +30,7 @@ from wptskin.errors import InputError
 from wptskin.iotools._atomic import atomic_path
 from wptskin.iotools.spice_chain import ChainCircuit, chain_netlist, simulate_chain
 from wptskin.link import Link
-from wptskin.power import PowerBudget, chain_matrix, operating_point, output_capacitance
+from wptskin.power.budget import PowerBudget, chain_matrix, operating_point, output_capacitance
 
 __all__ = ["chain_circuit", "StageComparison", "compare_with_spice", "write_netlist",
            "SPICE_FILTER"]

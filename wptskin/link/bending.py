@@ -24,11 +24,11 @@ from dataclasses import dataclass
 import numpy as np
 
 from wptskin._display import Display
-from wptskin._progress import progress
 from wptskin.design import Design
 from wptskin.errors import InputError
 from wptskin.geometry.placement import SIDES, STRAIGHT_SWEEP, side_wall
 from wptskin.link import Link, drive_configuration, link_summary
+from wptskin.runtime.progress import progress
 
 __all__ = ["PostureResult", "posture_result", "fixed_tuning", "StudyRow", "bending_study",
            "gait_series", "obstacle_series", "gait_postures", "obstacle_postures",

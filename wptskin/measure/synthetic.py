@@ -10,7 +10,7 @@ the paper's experiments and compared with real files when they exist.
 
 Every case is a two-port: port 1 is the drive loop (or the TX when the design has no
 loop), port 2 the RX of the first joint unit with its series capacitor; the TX resonator
-is closed by its capacitor and the other RX coils are open (:func:`wptskin.ports.
+is closed by its capacitor and the other RX coils are open (:func:`wptskin.measure.ports.
 port_impedance`). VNA trace noise is added to S (:func:`wptskin.iotools.export.
 with_vna_noise`), seeded per case so that the files are reproducible.
 
@@ -33,13 +33,13 @@ from pathlib import Path
 import numpy as np
 
 import wptskin
-from wptskin.bending import shape_chain
 from wptskin.design import Design
 from wptskin.errors import InputError
 from wptskin.iotools.export import with_vna_noise, write_touchstone
 from wptskin.iotools.sidecar import POSTURES, Conditions, Sidecar, write_sidecar
 from wptskin.link import Link
-from wptskin.ports import default_ports, port_impedance
+from wptskin.link.bending import shape_chain
+from wptskin.measure.ports import default_ports, port_impedance
 
 __all__ = ["Experiment", "paper_experiments", "experiment_link", "experiment_ports",
            "conditions_link", "describe_conditions", "known_objects",
@@ -109,7 +109,7 @@ def paper_experiments(design: Design) -> list[Experiment]:
 
 
 def experiment_ports(design: Design) -> tuple[str, str]:
-    """The two ports of the synthetic files (:func:`wptskin.ports.default_ports`)."""
+    """The two ports of the synthetic files (:func:`wptskin.measure.ports.default_ports`)."""
     return default_ports(design)
 
 
@@ -289,7 +289,7 @@ def conditions_link(design: Design, conditions: Conditions | None = None,
     link : Link
         The model: the RX at the condition's ``distance`` [m] (centreline to
         centreline; metal under the units moves with it), the coils on the C or S
-        backbone of ``bend_radius`` [m] (:func:`wptskin.bending.shape_chain`), the
+        backbone of ``bend_radius`` [m] (:func:`wptskin.link.bending.shape_chain`), the
         design's ``under_units`` metal if ``joint_units``, the object: "wood" or "water
         bottle" as the ASSUMED half-space layers of :data:`NON_METALS`, any other name
         as the design's ``[[metal]]`` object of that name ("metal pipe" is the object
@@ -393,7 +393,7 @@ def write_synthetic(design: Design, directory, experiments=None,
     list of pathlib.Path
         The Touchstone files written.
     """
-    from wptskin._progress import progress as progress_bar
+    from wptskin.runtime.progress import progress as progress_bar
 
     experiments = paper_experiments(design) if experiments is None else list(experiments)
     directory = Path(directory)

@@ -1,9 +1,9 @@
 r"""Power to every joint unit over a gait, with the backup cells' state of charge.
 
-Level 3. At each sample of a gait (:func:`wptskin.bending.gait_postures` for serpentine
-locomotion, :func:`wptskin.bending.obstacle_postures` for the obstacle-aided one, whose
+Level 3. At each sample of a gait (:func:`wptskin.link.bending.gait_postures` for serpentine
+locomotion, :func:`wptskin.link.bending.obstacle_postures` for the obstacle-aided one, whose
 units move) the coils are placed on the posture and the chain is solved
-(:func:`wptskin.power.solve_chain`). Each unit's battery board then works as a
+(:func:`wptskin.power.budget.solve_chain`). Each unit's battery board then works as a
 power-path charger:
 
 - if the link carries the load and the cell's charge current with the regulator in
@@ -26,11 +26,11 @@ from dataclasses import dataclass
 import numpy as np
 
 from wptskin._display import Display
-from wptskin.bending import gait_postures, obstacle_postures, sequence_wall
 from wptskin.design import Design
 from wptskin.errors import InputError
 from wptskin.link import Link
-from wptskin.power import chain_matrix, solve_chain, unit_demand
+from wptskin.link.bending import gait_postures, obstacle_postures, sequence_wall
+from wptskin.power.budget import chain_matrix, solve_chain, unit_demand
 
 __all__ = ["GaitPower", "gait_power", "GAIT_PERIOD"]
 
@@ -153,7 +153,7 @@ def gait_power(design: Design, gait: str = "serpentine", steps: int = 16, cycles
     -------
     GaitPower
     """
-    from wptskin._progress import progress as progress_bar
+    from wptskin.runtime.progress import progress as progress_bar
 
     spec = design.power
     if spec is None:

@@ -1,6 +1,6 @@
 r"""Calibration: fit the model's free parameters to a measured impedance matrix.
 
-Level 3. The model of the measurement is :func:`wptskin.ports.port_impedance` of the
+Level 3. The model of the measurement is :func:`wptskin.measure.ports.port_impedance` of the
 design's link. A calibration adds to the model and never replaces a computed quantity
 with a constant, so that posture, metal and unit movement still act on the calibrated
 model. The free parameters are of two kinds. Terms added to the model:
@@ -13,11 +13,11 @@ model. The free parameters are of two kinds. Terms added to the model:
 - ``capacitance``: the tuning capacitance of the TX and of the RX coils [F], for
   measurements that include the capacitors.
 
-And the design's geometry itself (:mod:`wptskin.geometry_fit`), whose fitted values are
+And the design's geometry itself (:mod:`wptskin.measure.geometry_fit`), whose fitted values are
 written into the design:
 
 - ``tx.pitch``, ``rx.pitch``: the turn-to-turn spacing of the TX and of the RX [m],
-  within bounds that keep the turns apart (:func:`~wptskin.geometry_fit.pitch_bounds`);
+  within bounds that keep the turns apart (:func:`~wptskin.measure.geometry_fit.pitch_bounds`);
 - ``layout.distance`` (older name ``distance_offset``): the RX coils shifted away from
   the TX along their axis [m] (fitted as the shift, "distance offset");
 - ``layout.lateral_offset``: the RX coils moved across the body, 0 to half the TX's
@@ -27,7 +27,7 @@ written into the design:
 TX-RX mutual inductance: a fit takes at most one. ``inductance``, which replaced the
 model's L by a constant, is no longer a group (:data:`~wptskin.design.
 REMOVED_FIT_PARAMETERS` names its successors). Without a measurement file,
-:func:`~wptskin.geometry_fit.fit_targets` fits the pitches to a design's measured L.
+:func:`~wptskin.measure.geometry_fit.fit_targets` fits the pitches to a design's measured L.
 
 The fitted design carries the values as explicit :class:`~wptskin.design.Calibration`
 entries (with their ``source``; a measured L or R of the side fitted gives way to the
@@ -56,10 +56,10 @@ from scipy.optimize import least_squares
 from wptskin._display import Display
 from wptskin.design import FIT_PARAMETERS, Calibration, Design, check_fit_parameters
 from wptskin.errors import InputError
-from wptskin.extract import network_arrays
-from wptskin.geometry_fit import TargetFit, fit_targets, pitch_bounds, with_geometry
 from wptskin.link import Link
-from wptskin.ports import port_impedance, port_indices
+from wptskin.measure.extract import network_arrays
+from wptskin.measure.geometry_fit import TargetFit, fit_targets, pitch_bounds, with_geometry
+from wptskin.measure.ports import port_impedance, port_indices
 from wptskin.units import format_quantity
 
 __all__ = ["FIT_PARAMETERS", "CalibrationFit", "fit_calibration", "calibrated_design",
@@ -78,7 +78,7 @@ class CalibrationFit(Display):
     link : Link
         The fitted model: the link of ``design`` (with the RX moved by a fitted
         distance offset), to evaluate at any frequency with
-        :func:`~wptskin.ports.port_impedance`.
+        :func:`~wptskin.measure.ports.port_impedance`.
     ports : tuple of str
         The coils on the measurement's ports.
     values, errors : dict of str to float
@@ -100,7 +100,7 @@ class CalibrationFit(Display):
         Parameters that ended on a bound (their errors mean little).
     model_notes : tuple of str
         What the model fitted was built for: the measurement's conditions
-        (:func:`wptskin.synthetic.describe_conditions`) and what it leaves out.
+        (:func:`wptskin.measure.synthetic.describe_conditions`) and what it leaves out.
     """
 
     _display_fields = ("source", "ports", "values", "residual_before", "residual_after",
@@ -355,7 +355,7 @@ def fit_calibration(link: Link, measurement, ports, parameters=("extra_resistanc
     model_notes : sequence of str, optional
         What ``link`` was built for, shown first in the fit's notes: for a measurement
         with a sidecar, ``link`` should be the model of its conditions,
-        :func:`wptskin.synthetic.conditions_link` of :attr:`MeasurementSetup.conditions`,
+        :func:`wptskin.measure.synthetic.conditions_link` of :attr:`MeasurementSetup.conditions`,
         and these its description and notes (:func:`measurement_model` gives both).
     rebuild : callable, optional
         Design -> Link: the model of the measurement for a design with other geometry,
@@ -436,7 +436,7 @@ def calibrated_design(design: Design) -> tuple[Design, CalibrationFit | TargetFi
     the fitted design, named ``"NAME [fitted to FILE]"`` so that every table and figure
     titled with it says so; a design without a request is returned unchanged with None.
     A request without a measurement fits the geometry it names to the design's measured
-    L (:func:`~wptskin.geometry_fit.fit_targets`), named ``"NAME [tx.pitch fitted to
+    L (:func:`~wptskin.measure.geometry_fit.fit_targets`), named ``"NAME [tx.pitch fitted to
     its measured L]"``.
 
     The fitted design keeps its own distance (plus a fitted ``distance offset``) and its
@@ -449,7 +449,7 @@ def calibrated_design(design: Design) -> tuple[Design, CalibrationFit | TargetFi
     FileFormatError
         If the measurement cannot be read (the message names the file and line).
     InputError
-        As :func:`fit_calibration` and :func:`~wptskin.geometry_fit.fit_targets`.
+        As :func:`fit_calibration` and :func:`~wptskin.measure.geometry_fit.fit_targets`.
     """
     request = design.fit
     if request is None:
@@ -508,12 +508,12 @@ def measurement_setup(design: Design, path, ports=None, bare: bool = False
     """Read a measurement of ``design`` and settle its ports and capacitors.
 
     The ports are ``ports`` if given, else the sidecar's, else the drive loop (or the TX)
-    and the first unit (:func:`wptskin.ports.default_ports`), as many as the file has;
+    and the first unit (:func:`wptskin.measure.ports.default_ports`), as many as the file has;
     the terminals include the tuning capacitors unless ``bare`` or the sidecar says not.
     """
     from wptskin.iotools import read_touchstone
     from wptskin.iotools.sidecar import read_sidecar, sidecar_path
-    from wptskin.ports import default_ports
+    from wptskin.measure.ports import default_ports
 
     measurement = read_touchstone(path)
     tags = sidecar_path(path)
@@ -544,15 +544,15 @@ def measurement_model(design: Design, setup: MeasurementSetup, metal: bool = Fal
     Returns
     -------
     link : Link
-        :func:`wptskin.synthetic.conditions_link` of the sidecar's conditions.
+        :func:`wptskin.measure.synthetic.conditions_link` of the sidecar's conditions.
     description : str
         What it models, e.g. "model at 1.0 cm, straight, with the joint units' metal
-        (motors)" (:func:`wptskin.synthetic.describe_conditions`).
+        (motors)" (:func:`wptskin.measure.synthetic.describe_conditions`).
     notes : tuple of str
         The conditions it leaves out or approximates (a file without a sidecar: that it
         is the design as written).
     """
-    from wptskin.synthetic import conditions_link, describe_conditions
+    from wptskin.measure.synthetic import conditions_link, describe_conditions
 
     model, notes = conditions_link(design, setup.conditions, metal, link=link)
     if setup.sidecar is None:
@@ -581,7 +581,7 @@ def efficiency_at_design(setup: MeasurementSetup, models: dict, frequency: float
     """
     from types import SimpleNamespace
 
-    from wptskin.extract import at_frequency, two_port
+    from wptskin.measure.extract import at_frequency, two_port
 
     freq = setup.measurement.frequency
     point = at_frequency(two_port(setup.measurement), frequency)

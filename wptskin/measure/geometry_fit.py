@@ -1,13 +1,13 @@
 r"""Calibration by fitted geometry: design keys whose values make the model match.
 
-Level 3, beside :mod:`wptskin.calibrate`. Where the model's L differs from a measured
+Level 3, beside :mod:`wptskin.measure.calibrate`. Where the model's L differs from a measured
 one, the physical correction is often the geometry the model was given, not a term
 added to it: the TX of Kanada et al. measures 2.5 uH against the model's 2.874 uH, which
 a series inductance could meet only by being negative (no lead has that), while turns
 further apart give it. This module fits such keys (``tx.pitch``, ``rx.pitch``) to the
 measured ``inductance`` of a design's :class:`~wptskin.design.Calibration`
 (:func:`fit_targets`) and applies fitted keys to a design (:func:`with_geometry`); the
-least-squares fit of :func:`wptskin.calibrate.fit_calibration` frees the same keys, and
+least-squares fit of :func:`wptskin.measure.calibrate.fit_calibration` frees the same keys, and
 ``layout.distance`` and ``layout.lateral_offset``, against a measured impedance matrix.
 The fitted design is an ordinary design with that geometry, so that bending, metal and
 unit movement act on it as on any other.

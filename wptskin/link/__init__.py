@@ -20,7 +20,6 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from wptskin import _validate
-from wptskin._cache import cached
 from wptskin._display import Display
 from wptskin.circuit.efficiency import max_efficiency_z
 from wptskin.circuit.impedance import coil_impedance, with_capacitors
@@ -45,6 +44,7 @@ from wptskin.em.halfspace import halfspace_impedance
 from wptskin.em.metal import metal_impedance
 from wptskin.errors import InputError, WptskinWarning
 from wptskin.geometry import Filament
+from wptskin.runtime.cache import cached
 from wptskin.units import format_quantity
 
 __all__ = ["Link", "CoilParameters", "coil_parameters", "coil_alone", "coil_inductance",
@@ -273,7 +273,7 @@ class Link:
         tuning frequency: C = 1 / (omega^2 L), rounded to the design's E-series unless
         ``exact``. ``inductance``: the self-inductance of each coil to tune to, shape
         (n,) [H] (default the coils' own, without the environment; the effective L with
-        metal near re-tunes to it: :mod:`wptskin.measures`).
+        metal near re-tunes to it: :mod:`wptskin.link.measures`).
         """
         n = len(self.coils)
         caps = {"series": np.zeros(n), "parallel": np.zeros(n), "across_coil": np.zeros(n)}
@@ -308,7 +308,7 @@ class Link:
         which for a parallel-tuned coil would leave a resonant loop that absorbs power);
         the result is then (F, len(only), len(only)), in the order given;
         ``capacitances``: capacitors to use instead of the design's, in the form of
-        :meth:`capacitances` (e.g. those of another link: :mod:`wptskin.measures`).
+        :meth:`capacitances` (e.g. those of another link: :mod:`wptskin.link.measures`).
         """
         freq = _frequencies(frequency)
         caps = self.capacitances(exact) if capacitances is None else {
@@ -634,7 +634,7 @@ def link_summary(design: Design, link: Link | None = None, *,
     -------
     LinkSummary
     """
-    from wptskin.measures import efficiency
+    from wptskin.link.measures import efficiency
 
     link = Link.from_design(design) if link is None else link
     params = coil_parameters(design, link=link)

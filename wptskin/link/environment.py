@@ -15,11 +15,11 @@ from dataclasses import dataclass
 import numpy as np
 
 from wptskin._display import Display
-from wptskin._progress import progress
 from wptskin.design import Design
 from wptskin.errors import InputError
 from wptskin.link import Link, drive_configuration, link_summary
-from wptskin.measures import Measure, efficiency
+from wptskin.link.measures import Measure, efficiency
+from wptskin.runtime.progress import progress
 
 __all__ = ["MetalEffect", "metal_effects", "WidthPoint", "WidthStudy", "loop_for_width",
            "width_study", "pipe_study", "ferrite_study"]
@@ -132,7 +132,7 @@ class WidthStudy(Display):
     Attributes
     ----------
     measure : Measure
-        The measure (:mod:`wptskin.measures`).
+        The measure (:mod:`wptskin.link.measures`).
     unit : str or None
         The joint unit whose RX a pair measure takes (None for a joint measure).
     metal : tuple of str
@@ -222,7 +222,7 @@ def width_study(design: Design, widths, metal=None, measure="pair_direct",
         ``under_units`` objects (the motors), else all of them. A design without metal
         gives NaN for "with".
     measure : Measure or str, optional
-        The measure (:mod:`wptskin.measures`); default ``"pair_direct"``, the paper's:
+        The measure (:mod:`wptskin.link.measures`); default ``"pair_direct"``, the paper's:
         one TX-RX pair, the TX port driven, the other receivers removed.
     unit : str, optional
         The joint unit of a pair measure (default the first).

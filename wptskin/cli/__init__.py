@@ -20,8 +20,8 @@ __all__ = ["main"]
 
 def _read(args):
     """The design of ``args.design``, calibrated if its file asks; notes kept on ``args``."""
-    from wptskin.calibrate import calibrated_design
     from wptskin.iotools import read_design
+    from wptskin.measure.calibrate import calibrated_design
 
     design, fit = calibrated_design(read_design(args.design))
     if fit is not None:
@@ -94,7 +94,7 @@ def _link(args) -> dict:
 def _posture(args) -> dict:
     import numpy as np
 
-    from wptskin import bending
+    from wptskin.link import bending
     from wptskin.report import posture_figures
     from wptskin.report.geometry_figure import save_figure
     from wptskin.report.tables import study_table
@@ -180,8 +180,8 @@ def _posture(args) -> dict:
 
 
 def _metal(args) -> dict:
-    from wptskin import environment
-    from wptskin.environment import metal_effects
+    from wptskin.link import environment
+    from wptskin.link.environment import metal_effects
     from wptskin.report.tables import POINTS, Row, Table, metal_table
 
     design = _read(args)
@@ -229,7 +229,8 @@ def _field(args) -> dict:
 def _ingest(args) -> dict:
     from pathlib import Path
 
-    from wptskin.ingest import (
+    from wptskin.iotools.results import write_csv
+    from wptskin.measure.ingest import (
         SPECTRUM_COLUMNS,
         SUMMARY_COLUMNS,
         experiment_groups,
@@ -237,7 +238,6 @@ def _ingest(args) -> dict:
         spectrum_rows,
         summary_rows,
     )
-    from wptskin.iotools.results import write_csv
     from wptskin.report.geometry_figure import save_figure
     from wptskin.report.measurement_figures import experiment_figure, spectra_figure
     from wptskin.report.measurement_tables import experiment_table, file_lines
@@ -266,10 +266,10 @@ def _ingest(args) -> dict:
 
 
 def _calibrate(args) -> dict:
-    from wptskin.calibrate import efficiency_at_design, fit_calibration, measurement_setup
     from wptskin.iotools import read_design
     from wptskin.link import Link
-    from wptskin.ports import port_impedance, port_indices
+    from wptskin.measure.calibrate import efficiency_at_design, fit_calibration, measurement_setup
+    from wptskin.measure.ports import port_impedance, port_indices
     from wptskin.report.geometry_figure import save_figure
     from wptskin.report.measurement_figures import overlay_figure
 
@@ -318,8 +318,8 @@ def _calibrate(args) -> dict:
 
 def _calibrate_targets(args, design) -> dict:
     """``wptskin calibrate DESIGN`` without a file: the geometry fitted to the measured L."""
-    from wptskin.calibrate import fit_targets
     from wptskin.link import coil_parameters
+    from wptskin.measure.calibrate import fit_targets
 
     if args.output or args.ports or args.band or args.bare or args.metal:
         raise InputError("`--output`, `--ports`, `--band`, `--bare` and `--metal` must come "
@@ -360,7 +360,7 @@ def _calibrate_targets(args, design) -> dict:
 
 def _synthesize(args) -> dict:
     from wptskin.iotools import read_design
-    from wptskin.synthetic import SYNTHETIC_NOISE, paper_experiments, write_synthetic
+    from wptskin.measure.synthetic import SYNTHETIC_NOISE, paper_experiments, write_synthetic
 
     design = read_design(args.design)
     experiments = [e for e in paper_experiments(design)
@@ -383,7 +383,7 @@ def _budget(args) -> dict:
         design = dataclasses.replace(design, power=dataclasses.replace(
             design.power, supply_voltage=args.supply))
     if args.gait:
-        from wptskin.power_gait import gait_power
+        from wptskin.power.gait import gait_power
 
         result = gait_power(design, args.gait, steps=args.steps, cycles=args.cycles,
                             period=args.period, duration=args.duration, dt=args.dt,
@@ -439,7 +439,7 @@ def _budget(args) -> dict:
             data["reference_input"] = {"supply_voltage": volts,
                                        "delivered": at.delivered_power}
     if args.spice:
-        from wptskin.power_spice import compare_with_spice
+        from wptskin.power.spice import compare_with_spice
 
         rows = compare_with_spice(design)
         width = max(len(r.name) for r in rows)
@@ -450,7 +450,7 @@ def _budget(args) -> dict:
         data["spice"] = [{"stage": r.name, "unit": r.unit, "analytic": r.analytic,
                           "spice": r.spice, "difference": r.difference} for r in rows]
     if args.netlist:
-        from wptskin.power_spice import write_netlist
+        from wptskin.power.spice import write_netlist
 
         path = write_netlist(design, args.netlist)
         text += f"\nwrote {path} (run it with: ngspice -b {path})"
@@ -528,7 +528,7 @@ def _study(args) -> dict:
 
 
 def _cache(args) -> dict:
-    from wptskin import _cache as disk
+    from wptskin.runtime import cache as disk
 
     folder = disk.cache_dir()
     if args.action == "clear":
@@ -626,7 +626,7 @@ def _quantity(dimension: str, option: str):
 
 def _capacitor_settings(text: str) -> tuple:
     """An argparse type: ingest's --capacitance, "fit,none" or "948pF" (see ingest)."""
-    from wptskin.ingest import capacitor_settings
+    from wptskin.measure.ingest import capacitor_settings
 
     try:
         return capacitor_settings(text, "--capacitance")
@@ -649,7 +649,7 @@ def _command(commands, name: str, run, summary: str, description: str,
 
 
 def _parser() -> argparse.ArgumentParser:
-    from wptskin.specs import STUDY_NAMES
+    from wptskin.design.specs import STUDY_NAMES
 
     parser = argparse.ArgumentParser(
         prog="wptskin",
@@ -895,7 +895,7 @@ def main(argv: list[str] | None = None) -> int:
     """Run the command line; return the exit code."""
     parser = _parser()
     args = parser.parse_args(argv)
-    from wptskin._progress import quiet
+    from wptskin.runtime.progress import quiet
 
     silent = args.quiet_all or getattr(args, "quiet", False)
     if args.command not in _NO_KERNELS:
@@ -930,7 +930,3 @@ def main(argv: list[str] | None = None) -> int:
         os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
         return 1
     return result.get("status", 0)
-
-
-if __name__ == "__main__":  # pragma: no cover
-    sys.exit(main())

@@ -1,0 +1,7 @@
+"""``python -m wptskin.cli``: the command line tool."""
+
+import sys
+
+from wptskin.cli import main
+
+sys.exit(main())
