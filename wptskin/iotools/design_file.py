@@ -109,10 +109,10 @@ from wptskin.design.specs import STUDY_NAMES, CoilReference, Reference, StudyOpt
 from wptskin.errors import InputError
 from wptskin.geometry import WINDINGS, Conductor, conductor
 from wptskin.geometry.placement import PLACEMENTS, SIDES
-from wptskin.iotools import _schema as s
-from wptskin.iotools._toml_file import convert, parse_toml, read_bytes
+from wptskin.iotools import schema as s
 from wptskin.iotools._toml_lines import KeyLines
 from wptskin.iotools.power_tables import PARTS_SCHEMA, POWER_SCHEMA, build_power
+from wptskin.iotools.toml_file import convert, parse_toml, read_bytes
 
 __all__ = ["read_design", "parse_design", "SCHEMA_VERSION", "DESIGN_SCHEMA"]
 

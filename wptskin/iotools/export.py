@@ -14,7 +14,7 @@ from pathlib import Path
 import numpy as np
 
 from wptskin.errors import InputError
-from wptskin.iotools._atomic import atomic_path
+from wptskin.iotools.atomic import atomic_path
 
 __all__ = ["to_network", "with_vna_noise", "write_touchstone", "spice_subcircuit",
            "write_spice"]

@@ -32,7 +32,7 @@ import dataclasses
 from wptskin.circuit.parts import PART_KINDS, PARTS
 from wptskin.design import PowerSpec
 from wptskin.errors import InputError
-from wptskin.iotools import _schema as s
+from wptskin.iotools import schema as s
 
 __all__ = ["POWER_SCHEMA", "PARTS_SCHEMA", "build_power"]
 

@@ -11,7 +11,7 @@ import os
 from pathlib import Path
 
 from wptskin.errors import InputError
-from wptskin.iotools._atomic import atomic_path
+from wptskin.iotools.atomic import atomic_path
 
 __all__ = ["write_csv", "column_name"]
 

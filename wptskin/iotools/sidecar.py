@@ -43,9 +43,9 @@ import numpy as np
 import tomli_w
 
 from wptskin.errors import InputError, UnitError
-from wptskin.iotools import _schema as s
-from wptskin.iotools._atomic import atomic_path
-from wptskin.iotools._toml_file import convert, parse_toml, read_bytes
+from wptskin.iotools import schema as s
+from wptskin.iotools.atomic import atomic_path
+from wptskin.iotools.toml_file import convert, parse_toml, read_bytes
 from wptskin.units import to_si
 
 __all__ = ["Conditions", "Sidecar", "POSTURES", "CAPACITANCE_WORDS", "sidecar_path",

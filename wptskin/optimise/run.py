@@ -59,7 +59,7 @@ import wptskin
 from wptskin import _validate
 from wptskin.design import Design, design_digest
 from wptskin.errors import FileFormatError, InputError, WptskinError
-from wptskin.iotools._atomic import atomic_path
+from wptskin.iotools.atomic import atomic_path
 from wptskin.optimise.constraints import CONSTRAINTS
 from wptskin.optimise.objectives import COSTS, OBJECTIVES
 from wptskin.runtime.pool import pool_context

@@ -27,7 +27,7 @@ import numpy as np
 
 from wptskin.design import Design
 from wptskin.errors import InputError
-from wptskin.iotools._atomic import atomic_path
+from wptskin.iotools.atomic import atomic_path
 from wptskin.iotools.spice_chain import ChainCircuit, chain_netlist, simulate_chain
 from wptskin.link import Link
 from wptskin.power.budget import PowerBudget, chain_matrix, operating_point, output_capacitance

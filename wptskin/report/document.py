@@ -50,7 +50,7 @@ from matplotlib.figure import Figure
 from matplotlib.font_manager import FontProperties
 
 from wptskin.errors import InputError
-from wptskin.iotools._atomic import atomic_paths
+from wptskin.iotools.atomic import atomic_paths
 from wptskin.report.render import HTML_DPI, FigureRenderer, Rendering, draw_pdf, png
 from wptskin.report.tables import Table, _show, _tidy
 
@@ -700,7 +700,7 @@ def _atomic(outputs: list[tuple[Path, Callable[[Path], None]]]) -> None:
     """Write every output to a temporary file beside it, then move them all into place.
 
     On any exception every temporary file is removed and no final file is touched
-    (:func:`wptskin.iotools._atomic.atomic_paths`).
+    (:func:`wptskin.iotools.atomic.atomic_paths`).
     """
     with atomic_paths(*(path for path, _ in outputs)) as temps:
         for tmp, (_, writer) in zip(temps, outputs, strict=True):

@@ -15,7 +15,7 @@ from matplotlib.patches import Circle
 
 from wptskin.design import Design
 from wptskin.geometry import Filament
-from wptskin.iotools._atomic import atomic_path
+from wptskin.iotools.atomic import atomic_path
 from wptskin.units import format_quantity
 
 __all__ = ["geometry_figure", "save_figure", "plane_crossings"]

@@ -43,8 +43,8 @@ from pathlib import Path
 import numpy as np
 
 from wptskin.errors import InputError
-from wptskin.iotools import _schema as s
-from wptskin.iotools._toml_file import convert, parse_toml, read_bytes
+from wptskin.iotools import schema as s
+from wptskin.iotools.toml_file import convert, parse_toml, read_bytes
 from wptskin.sweep.evaluate import OUTPUTS
 from wptskin.sweep.parameters import parameter_dimension
 from wptskin.units import to_si

@@ -49,7 +49,7 @@ from wptskin import _validate
 from wptskin.design import Design, design_digest
 from wptskin.errors import FileFormatError, InputError, WptskinError, WptskinWarning
 from wptskin.iotools import read_design
-from wptskin.iotools._atomic import atomic_path
+from wptskin.iotools.atomic import atomic_path
 from wptskin.runtime.pool import pool_context
 from wptskin.runtime.progress import progress as progress_bar
 from wptskin.sweep.evaluate import OUTPUT_INFO, OUTPUTS, evaluate_design

@@ -1,4 +1,9 @@
-"""Write files through temporary names, so a failure never leaves half a file."""
+"""Write files through temporary names, so a failure never leaves half a file.
+
+Every writer of wptskin (design exports, sidecars, results, sweep checkpoints, the
+optimiser's cache, SPICE decks, figures, the report) goes through :func:`atomic_path` or,
+for several files that must appear together, :func:`atomic_paths`.
+"""
 
 from __future__ import annotations
 
@@ -24,6 +29,16 @@ def atomic_paths(*paths: str | os.PathLike):
     Parent folders are created. Each temporary file keeps its target's suffix (so that
     writers that infer the format from it work) and gets the permissions a new file would.
     If the block raises, every temporary file is removed and no target is touched.
+
+    Parameters
+    ----------
+    *paths : str or path-like
+        The files to write.
+
+    Yields
+    ------
+    list of pathlib.Path
+        One temporary path per target, in order, each an empty file to write.
     """
     targets = [Path(p) for p in paths]
     temps: list[Path] = []
@@ -51,6 +66,25 @@ def atomic_path(path: str | os.PathLike):
 
     Parent folders are created. If the block raises, the temporary file is removed and an
     existing ``path`` is left as it was.
+
+    Parameters
+    ----------
+    path : str or path-like
+        The file to write.
+
+    Yields
+    ------
+    pathlib.Path
+        The temporary path (an empty file) to write instead.
+
+    Examples
+    --------
+    >>> import tempfile, pathlib
+    >>> target = pathlib.Path(tempfile.mkdtemp()) / "out.txt"
+    >>> with atomic_path(target) as tmp:
+    ...     _ = tmp.write_text("done", encoding="utf-8")
+    >>> target.read_text(encoding="utf-8")
+    'done'
     """
     with atomic_paths(path) as (tmp,):
         yield tmp

@@ -1,7 +1,9 @@
 """Reading TOML files with a schema: bytes, text, document, converted values, located errors.
 
-Shared by the design-file and sidecar readers so that both report faults the same way:
-the file, the line of the key, and what was expected.
+Shared by the design-file, sidecar and sweep-file (:mod:`wptskin.sweep.grid`) readers so
+that all report faults the same way: the file, the line of the key, and what was expected.
+A reader calls :func:`read_bytes`, :func:`parse_toml`, then :func:`convert` with its
+:mod:`~wptskin.iotools.schema`.
 """
 
 from __future__ import annotations
@@ -11,7 +13,7 @@ import re
 import tomllib
 
 from wptskin.errors import FileFormatError, InputError
-from wptskin.iotools import _schema as s
+from wptskin.iotools import schema as s
 from wptskin.iotools._toml_lines import KeyLines
 
 __all__ = ["read_bytes", "parse_toml", "convert"]
@@ -20,7 +22,22 @@ __all__ = ["read_bytes", "parse_toml", "convert"]
 def read_bytes(source, what: str) -> tuple[bytes, str]:
     """The bytes of ``source`` (a path or a binary/text file object) and its name.
 
-    ``what`` names the file in messages ("the design file").
+    Parameters
+    ----------
+    source : str, path-like or file object
+        The file; a text stream's characters are encoded as UTF-8.
+    what : str
+        The file in messages ("the design file").
+
+    Returns
+    -------
+    (bytes, str)
+        The contents and the path (a stream's ``name``, or ``"<stream>"``).
+
+    Raises
+    ------
+    InputError
+        If the path does not exist or cannot be read.
     """
     if hasattr(source, "read"):
         data, path = source.read(), getattr(source, "name", "<stream>")
@@ -40,7 +57,25 @@ def read_bytes(source, what: str) -> tuple[bytes, str]:
 
 
 def parse_toml(raw: bytes, path: str) -> tuple[dict, KeyLines]:
-    """Decode UTF-8 and parse TOML; return the document and its key lines."""
+    """Decode UTF-8 and parse TOML; return the document and its key lines.
+
+    Parameters
+    ----------
+    raw : bytes
+        The file's contents (:func:`read_bytes`).
+    path : str
+        The file, for messages.
+
+    Returns
+    -------
+    (dict, KeyLines)
+        The parsed document, and the line of each of its keys (for :func:`convert`).
+
+    Raises
+    ------
+    FileFormatError
+        If the bytes are not UTF-8 or not TOML (with the line of the fault).
+    """
     try:
         text = raw.decode("utf-8")
     except UnicodeDecodeError as err:
@@ -61,8 +96,27 @@ def parse_toml(raw: bytes, path: str) -> tuple[dict, KeyLines]:
 def convert(schema: s.Table, doc: dict, lines: KeyLines, path: str, build=None):
     """Convert ``doc`` with ``schema`` (then ``build(values)``), locating any fault.
 
-    A :class:`~wptskin.iotools._schema.SchemaError` raised by either step becomes its
+    A :class:`~wptskin.iotools.schema.SchemaError` raised by either step becomes its
     public error class with ``path`` and the line of its key.
+
+    Parameters
+    ----------
+    schema : wptskin.iotools.schema.Table
+        The document's schema.
+    doc : dict
+        The parsed document (:func:`parse_toml`).
+    lines : KeyLines
+        Its key lines (:func:`parse_toml`).
+    path : str
+        The file, for messages.
+    build : callable, optional
+        ``build(values)`` makes the result from the converted values (and may raise
+        :class:`~wptskin.iotools.schema.SchemaError` at a key).
+
+    Returns
+    -------
+    object
+        The converted values, or what ``build`` returns.
     """
     try:
         values = schema.convert(doc, ())

@@ -1,8 +1,15 @@
-"""A small declarative schema for design files: tables of typed, unit-checked fields.
+"""A small declarative schema for TOML files: tables of typed, unit-checked fields.
 
 The walker converts a parsed TOML document into plain SI values and reports, for the
 first fault it meets, the dotted key, what was expected and what was found. Locations
-(file and line) are added by the caller, which knows the text.
+(file and line) are added by the caller, which knows the text
+(:func:`wptskin.iotools.toml_file.convert`).
+
+Every field type has ``convert(value, path)``, which returns the converted value or
+raises :class:`SchemaError` at ``path`` (the tuple of keys down to the value), and
+``required`` and ``default``; a reader may define its own field types the same way
+(:mod:`wptskin.sweep.grid` does for its parameter values). Used by the design-file,
+sidecar, power-table and sweep-file readers.
 """
 
 from __future__ import annotations
