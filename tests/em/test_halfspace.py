@@ -501,14 +501,14 @@ def test_warnings_for_vertical_extent_and_wire_touching():
 
 
 def test_the_pair_sums_on_two_threads_are_those_of_one(monkeypatch, coils):
-    import wptskin.em.halfspace as halfspace
+    import wptskin.em._halfspace_kernel as kernel
 
     layers = [(1e-3, 5.8e7, 1.0), (math.inf, 0.0, 1.0)]
-    batches, run = [], halfspace._pair_sums
-    monkeypatch.setattr(halfspace, "_pair_sums", lambda calls: batches.append(len(calls))
+    batches, run = [], kernel.pair_sums
+    monkeypatch.setattr(kernel, "pair_sums", lambda calls: batches.append(len(calls))
                         or run(calls))
     threaded = halfspace_impedance(coils, [1e6, 6.78e6], layers, surface=-2e-3)
     assert max(batches) >= 2  # the threads had work to share
-    monkeypatch.setattr(halfspace.os, "cpu_count", lambda: 1)
+    monkeypatch.setattr(kernel.os, "cpu_count", lambda: 1)
     alone = halfspace_impedance(coils, [1e6, 6.78e6], layers, surface=-2e-3)
     np.testing.assert_array_equal(threaded, alone)  # bit for bit

@@ -9,7 +9,8 @@ itself, the first command would compile them one after the other as it meets the
 two worker processes, with a progress bar, and notes that it has done so beside numba's
 cache (:func:`kernels_cached`). The command line does this before the first command that
 computes anything. The kernels of metal (:mod:`wptskin.em.metal`) and of a layered
-half-space (:mod:`wptskin.em.halfspace`) compile at their first use, about 1 s each.
+half-space (``wptskin.em._halfspace_kernel``, for :mod:`wptskin.em.halfspace`) compile at
+their first use, about 1 s each.
 """
 
 from __future__ import annotations
