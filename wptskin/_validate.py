@@ -15,8 +15,9 @@ import numpy as np
 from wptskin.errors import InputError
 from wptskin.units import SI_UNITS, to_si
 
-__all__ = ["positive", "non_negative", "at_least", "finite_array", "vector3", "unit_vector",
-           "one_of", "count", "frequencies"]
+__all__ = ["positive", "non_negative", "at_least", "positive_values", "non_negative_values",
+           "finite_values", "finite_array", "vector3", "unit_vector", "one_of", "count",
+           "frequencies"]
 
 
 def _unit(dimension: str) -> str:
@@ -50,6 +51,41 @@ def at_least(value, minimum: float, name: str, dimension: str = "dimensionless",
         raise InputError(f"`{name}` must be at least {minimum:g}{_unit(dimension)}{reason}; "
                          f"got {x!r}{_unit(dimension)}.")
     return float(x)
+
+
+def _bracketed(dimension: str) -> str:
+    unit = SI_UNITS[dimension]
+    return "[1]" if unit == "dimensionless" else f"[{unit}]"
+
+
+def positive_values(value, name: str, dimension: str = "length"):
+    """Return ``value`` in SI as a float or a float array of its shape, all finite and > 0.
+
+    The array form of :func:`positive`: a number stays a float, an array keeps its shape
+    (for broadcasting against other arrays).
+    """
+    x = to_si(value, dimension, name)
+    if not np.all(np.isfinite(x)) or np.any(x <= 0):
+        raise InputError(f"`{name}` must be finite and positive {_bracketed(dimension)}; "
+                         f"got {x!r}.")
+    return x
+
+
+def non_negative_values(value, name: str, dimension: str = "length"):
+    """Return ``value`` in SI as a float or a float array of its shape, all finite and >= 0."""
+    x = to_si(value, dimension, name)
+    if not np.all(np.isfinite(x)) or np.any(x < 0):
+        raise InputError(f"`{name}` must be finite and non-negative {_bracketed(dimension)}; "
+                         f"got {x!r}.")
+    return x
+
+
+def finite_values(value, name: str, dimension: str = "length"):
+    """Return ``value`` in SI as a float or a float array of its shape, all finite."""
+    x = to_si(value, dimension, name)
+    if not np.all(np.isfinite(x)):
+        raise InputError(f"`{name}` must be finite {_bracketed(dimension)}; got {x!r}.")
+    return x
 
 
 def finite_array(value, name: str, shape_doc: str, ndim: int, last: int | None = None,

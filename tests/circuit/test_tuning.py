@@ -145,6 +145,10 @@ def test_bad_tuning_inputs():
         topology_capacitances(L1, L2, M, F, "PS")
     with pytest.raises(InputError, match=r"`mutual` must be finite with M\^2 < l_tx l_rx"):
         topology_capacitances(L1, L2, 1.001 * np.sqrt(L1 * L2), F, "SS")
+    with pytest.raises(InputError, match=r"`mutual` must be finite \[H\]; got nan"):
+        topology_capacitances(L1, L2, np.nan, F, "SS")
+    with pytest.raises(InputError, match="`mutual` must be an inductance"):
+        topology_capacitances(L1, L2, "0.17 pF", F, "SS")
     with pytest.raises(InputError, match=r"`load_resistance` must be finite and positive"):
         topology_capacitances(L1, L2, M, F, "PP", load_resistance=0.0)
     with pytest.raises(InputError, match=r"`z` must have shape"):

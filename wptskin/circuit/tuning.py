@@ -23,9 +23,8 @@ from typing import NamedTuple
 import numpy as np
 
 from wptskin import _validate
-from wptskin.circuit.twoport import Compensation, _positive_values, _two_port
+from wptskin.circuit.twoport import Compensation, _two_port
 from wptskin.errors import InputError, WptskinWarning
-from wptskin.units import to_si
 
 __all__ = ["ISM_BAND", "ISM_BANDS", "IsmBand", "ism_band", "nearest_ism_band", "TOPOLOGIES",
            "E_SERIES", "CapacitorPair", "StandardCapacitance",
@@ -180,8 +179,8 @@ def series_capacitance(inductance, frequency) -> float | np.ndarray:
     >>> round(series_capacitance("2.5 uH", "6.78 MHz") * 1e12, 3)  # [pF]
     220.415
     """
-    inductance = _positive_values(inductance, "inductance", "inductance")
-    omega = 2 * np.pi * _positive_values(frequency, "frequency", "frequency")
+    inductance = _validate.positive_values(inductance, "inductance", "inductance")
+    omega = 2 * np.pi * _validate.positive_values(frequency, "frequency", "frequency")
     return 1 / (omega**2 * inductance)
 
 
@@ -214,12 +213,9 @@ def parallel_capacitance(inductance, frequency, resistance=0.0) -> float | np.nd
     >>> round(parallel_capacitance(2.5e-6, 6.78e6, resistance=1.5) * 1e12, 3)  # [pF]
     220.371
     """
-    inductance = _positive_values(inductance, "inductance", "inductance")
-    omega = 2 * np.pi * _positive_values(frequency, "frequency", "frequency")
-    resistance = to_si(resistance, "resistance", "resistance")
-    if not np.all(np.isfinite(resistance)) or np.any(resistance < 0):
-        raise InputError(f"`resistance` must be finite and non-negative [ohm]; "
-                         f"got {resistance!r}.")
+    inductance = _validate.positive_values(inductance, "inductance", "inductance")
+    omega = 2 * np.pi * _validate.positive_values(frequency, "frequency", "frequency")
+    resistance = _validate.non_negative_values(resistance, "resistance", "resistance")
     return inductance / (resistance**2 + (omega * inductance) ** 2)
 
 
@@ -288,13 +284,13 @@ def topology_capacitances(l_tx, l_rx, mutual, frequency, topology,
     PP 221.6 262.4
     """
     topology = _validate.one_of(topology, TOPOLOGIES, "topology")
-    l1 = _positive_values(l_tx, "l_tx", "inductance")
-    l2 = _positive_values(l_rx, "l_rx", "inductance")
-    m = to_si(mutual, "inductance", "mutual")
-    if not np.all(np.isfinite(m)) or np.any(m**2 >= l1 * l2):
+    l1 = _validate.positive_values(l_tx, "l_tx", "inductance")
+    l2 = _validate.positive_values(l_rx, "l_rx", "inductance")
+    m = _validate.finite_values(mutual, "mutual", "inductance")
+    if np.any(m**2 >= l1 * l2):
         raise InputError("`mutual` must be finite with M^2 < l_tx l_rx (|k| < 1) [H]; "
                          f"got {m!r}.")
-    omega = 2 * np.pi * _positive_values(frequency, "frequency", "frequency")
+    omega = 2 * np.pi * _validate.positive_values(frequency, "frequency", "frequency")
     c_rx = 1 / (omega**2 * l2)
     if topology == "SS":
         return CapacitorPair(1 / (omega**2 * l1), c_rx)
@@ -304,7 +300,7 @@ def topology_capacitances(l_tx, l_rx, mutual, frequency, topology,
     if load_resistance is None:
         raise InputError(f"`load_resistance` must be given for the {topology} topology, "
                          "whose primary capacitance depends on the load [ohm]; got None.")
-    r = _positive_values(load_resistance, "load_resistance", "resistance")
+    r = _validate.positive_values(load_resistance, "load_resistance", "resistance")
     if topology == "PS":
         return CapacitorPair(l1 / ((omega * l1) ** 2 + (omega**2 * m**2 / r) ** 2), c_rx)
     return CapacitorPair(leakage / ((m**2 * r / l2**2) ** 2 + (omega * leakage) ** 2), c_rx)
@@ -345,7 +341,7 @@ def compensate(z, frequency, topology, load_resistance=None) -> tuple[Compensati
     np.complex128(6.402-0j)
     """
     z = _two_port(z)
-    omega = 2 * np.pi * _positive_values(frequency, "frequency", "frequency")
+    omega = 2 * np.pi * _validate.positive_values(frequency, "frequency", "frequency")
     inductance = z.imag / np.asarray(omega)[..., None, None]
     caps = topology_capacitances(inductance[..., 0, 0], inductance[..., 1, 1],
                                  inductance[..., 0, 1], frequency, topology, load_resistance)
@@ -421,7 +417,7 @@ def round_to_e_series(capacitance, series="E24", *, pair=False) -> StandardCapac
     >>> r.parts.tolist(), round(float(r.relative_error), 12)
     ([2.2e-10, 1.5e-11], 0.0)
     """
-    target = _positive_values(capacitance, "capacitance", "capacitance")
+    target = _validate.positive_values(capacitance, "capacitance", "capacitance")
     series = _validate.one_of(series, E_SERIES, "series")
     if pair:
         parts = np.array([_best_pair(c, series) for c in np.ravel(target)])

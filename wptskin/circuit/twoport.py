@@ -36,7 +36,6 @@ import numpy as np
 from wptskin import _validate
 from wptskin.circuit.impedance import with_capacitor
 from wptskin.errors import InputError, WptskinWarning
-from wptskin.units import SI_UNITS, to_si
 
 __all__ = ["Compensation", "OperatingPoint", "ResistiveOptimum", "DetuningCost",
            "compensated_z", "input_impedance", "efficiency_at_load", "operating_point",
@@ -78,15 +77,14 @@ class Compensation:
     def __post_init__(self) -> None:
         _validate.one_of(self.topology, TOPOLOGIES, "topology")
         object.__setattr__(self, "capacitance",
-                           _positive_values(self.capacitance, "capacitance", "capacitance"))
-        esr = to_si(self.esr, "resistance", "esr")
-        if not np.all(np.isfinite(esr)) or np.any(esr < 0):
-            raise InputError(f"`esr` must be finite and non-negative [ohm]; got {esr!r}.")
-        object.__setattr__(self, "esr", esr)
+                           _validate.positive_values(self.capacitance, "capacitance",
+                                                     "capacitance"))
+        object.__setattr__(self, "esr",
+                           _validate.non_negative_values(self.esr, "esr", "resistance"))
 
     def impedance(self, frequency) -> complex | np.ndarray:
         """Impedance of the capacitor, ESR + 1/(j omega C) [ohm], at ``frequency`` [Hz]."""
-        omega = 2 * np.pi * _positive_values(frequency, "frequency", "frequency")
+        omega = 2 * np.pi * _validate.positive_values(frequency, "frequency", "frequency")
         return self.esr + 1 / (1j * omega * self.capacitance)
 
 
@@ -666,16 +664,7 @@ def _two_port(z) -> np.ndarray:
 
 
 def _omega(frequency) -> np.ndarray:
-    return 2 * np.pi * _positive_values(frequency, "frequency", "frequency")
-
-
-def _positive_values(value, name, dimension):
-    """``value`` in SI as a float or float array, all finite and > 0."""
-    x = to_si(value, dimension, name)
-    if not np.all(np.isfinite(x)) or np.any(x <= 0):
-        raise InputError(f"`{name}` must be finite and positive [{SI_UNITS[dimension]}]; "
-                         f"got {x!r}.")
-    return x
+    return 2 * np.pi * _validate.positive_values(frequency, "frequency", "frequency")
 
 
 def _passive_impedance(value, name) -> np.ndarray:
@@ -701,9 +690,7 @@ def _source_voltage(source_voltage, available_power, z_s) -> np.ndarray:
         if not np.all(np.isfinite(v_s)):
             raise InputError(f"`source_voltage` must be finite [V]; got {source_voltage!r}.")
         return v_s
-    power = to_si(available_power, "power", "available_power")
-    if not np.all(np.isfinite(power)) or np.any(power <= 0):
-        raise InputError(f"`available_power` must be finite and positive [W]; got {power!r}.")
+    power = _validate.positive_values(available_power, "available_power", "power")
     if np.any(z_s.real <= 0):
         raise InputError("`source_impedance` must have a positive real part when "
                          f"`available_power` is given [ohm]; got {z_s!r}.")
