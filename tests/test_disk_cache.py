@@ -96,7 +96,7 @@ def test_a_cached_result_repeats_the_warnings_of_its_computation(cache):
 
 
 def test_the_fitting_study_is_the_same_from_the_cache(cache, monkeypatch):
-    from wptskin.posture.serpenoid import fitting_study
+    from wptskin.posture.fitting import fitting_study
 
     args = dict(total_length=0.6, quarter_length=0.15, segment_counts=(2, 3), n_draws=30)
     monkeypatch.setenv("WPTSKIN_CACHE", "0")
@@ -111,7 +111,7 @@ def test_the_fitting_study_is_the_same_from_the_cache(cache, monkeypatch):
 def test_the_reports_optimisation_replays_its_evaluations(kanada, cache, monkeypatch):
     # The report's optimisation keeps its evaluations in the user cache: a second report,
     # or one of the design with an optimised parameter (the TX width) edited, computes none.
-    import wptskin.optimise.run as run
+    import wptskin.optimise.evaluation as evaluation
     from wptskin.report.build import section
 
     spec = dataclasses.replace(kanada.optimise, objective="link_efficiency", maxiter=1,
@@ -122,8 +122,8 @@ def test_the_reports_optimisation_replays_its_evaluations(kanada, cache, monkeyp
     assert len(kept) > 4
 
     computed = []
-    original = run.evaluate
-    monkeypatch.setattr(run, "evaluate", lambda problem, x, cache=None: computed.append(
+    original = evaluation.evaluate
+    monkeypatch.setattr(evaluation, "evaluate", lambda problem, x, cache=None: computed.append(
         problem.point(x)) or original(problem, x, cache))
     edited = dataclasses.replace(design, tx=dataclasses.replace(design.tx, width=0.05))
     again = section(edited, "optimisation")
@@ -137,19 +137,19 @@ def test_the_reports_optimisation_replays_its_evaluations(kanada, cache, monkeyp
 
 
 def test_a_coils_resistance_is_kept_and_read_back_exactly(cache, monkeypatch):
-    import wptskin.link as link
+    import wptskin.link.coils as coils
     from wptskin.geometry import circular_loop
 
     coil = circular_loop(0.01, 2.5e-4)
     f = np.array([1e6, 6.78e6, 2e7])
     monkeypatch.setenv("WPTSKIN_CACHE", "0")
-    off = link._resistance(coil, f, "exact")
+    off = coils.filament_resistance(coil, f, "exact")
     monkeypatch.setenv("WPTSKIN_CACHE", "1")
-    cold = link._resistance(coil, f, "exact")
-    monkeypatch.setattr(link, "ac_resistance", lambda *a: pytest.fail("computed again"))
-    warm = link._resistance(coil, f, "exact")
+    cold = coils.filament_resistance(coil, f, "exact")
+    monkeypatch.setattr(coils, "ac_resistance", lambda *a: pytest.fail("computed again"))
+    warm = coils.filament_resistance(coil, f, "exact")
     np.testing.assert_array_equal(cold, off)
     np.testing.assert_array_equal(warm, off)
     assert entries(cache, "resistance") == 1
     with pytest.raises(pytest.fail.Exception):  # other frequencies or model: a new entry
-        link._resistance(coil, f[:2], "exact")
+        coils.filament_resistance(coil, f[:2], "exact")

@@ -27,7 +27,9 @@ from wptskin._display import Display
 from wptskin.design import Design
 from wptskin.errors import InputError
 from wptskin.geometry.placement import SIDES, STRAIGHT_SWEEP, side_wall
-from wptskin.link import Link, drive_configuration, link_summary
+from wptskin.link.drive import drive_configuration
+from wptskin.link.model import Link
+from wptskin.link.summary import link_summary
 from wptskin.runtime.progress import progress
 
 __all__ = ["PostureResult", "posture_result", "fixed_tuning", "StudyRow", "bending_study",

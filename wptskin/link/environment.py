@@ -17,8 +17,10 @@ import numpy as np
 from wptskin._display import Display
 from wptskin.design import Design
 from wptskin.errors import InputError
-from wptskin.link import Link, drive_configuration, link_summary
+from wptskin.link.drive import drive_configuration
 from wptskin.link.measures import Measure, efficiency
+from wptskin.link.model import Link
+from wptskin.link.summary import link_summary
 from wptskin.runtime.progress import progress
 
 __all__ = ["MetalEffect", "metal_effects", "WidthPoint", "WidthStudy", "loop_for_width",

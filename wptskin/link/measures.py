@@ -47,7 +47,7 @@ from wptskin.circuit.efficiency import max_efficiency_z
 from wptskin.circuit.network import network_max_efficiency
 from wptskin.design import Design
 from wptskin.errors import InputError
-from wptskin.link import Link
+from wptskin.link.model import Link
 
 __all__ = ["MEASURES", "TUNINGS", "Measure", "default_measure", "efficiency",
            "measure_capacitances"]
