@@ -7,8 +7,10 @@ arcs of variable lengths:
   (L_i, theta_i), both ways, and the sidelines;
 - :mod:`~wptskin.posture.backbone`: :class:`ArcChain`, the centreline with exact frames,
   on which coils are placed;
-- :mod:`~wptskin.posture.serpenoid`: the serpenoid curve, its arc approximation, the motor
-  trajectories of serpentine locomotion and the fitting study;
+- :mod:`~wptskin.posture.serpenoid`: the serpenoid curve, its arc approximation and the
+  motor trajectories of serpentine locomotion;
+- :mod:`~wptskin.posture.fitting`: how well the arc chain fits the serpenoid, and the
+  paper's fitting study;
 - :mod:`~wptskin.posture.obstacle`: obstacle-aided locomotion (a held shape moving
   rearward, with resets);
 - :mod:`~wptskin.posture.shapes`: straight, C and S postures and the gait posture.
@@ -24,12 +26,9 @@ from wptskin.posture.arc_model import (
     sidelines_from_arcs,
 )
 from wptskin.posture.backbone import ArcChain, chain_points
+from wptskin.posture.fitting import FittingStudy, cycle_rmse, fitting_rmse, fitting_study
 from wptskin.posture.obstacle import ObstacleSequence, obstacle_sequence, obstacle_velocities
 from wptskin.posture.serpenoid import (
-    FittingStudy,
-    cycle_rmse,
-    fitting_rmse,
-    fitting_study,
     motor_trajectories,
     segment_angles,
     segment_angles_paper,
