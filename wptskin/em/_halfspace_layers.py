@@ -72,7 +72,7 @@ def layer_arrays(layers):
 
 
 def angular_frequency(frequency) -> float:
-    """omega = 2 pi f [rad/s] of one positive frequency [Hz] (checked)."""
+    """The angular frequency 2 pi f [rad/s] of one positive frequency [Hz] (checked)."""
     freq = _validate.frequencies(frequency, positive=True)
     if freq.ndim != 0:
         raise InputError(f"`frequency` must be a single positive frequency; got shape "
