@@ -5,9 +5,13 @@
   length and mass (:data:`COSTS`);
 - :mod:`~wptskin.optimise.constraints`: margins >= 0 where a constraint holds
   (:data:`CONSTRAINTS`: mass, unit power, ISM band, metal clearance);
-- :mod:`~wptskin.optimise.run`: :class:`Problem`, :func:`evaluate`, :func:`optimise`
-  (differential evolution or a bounded local method, parallel, seeded, resumable from
-  a cache of evaluations) and :func:`sensitivity`;
+- :mod:`~wptskin.optimise.problem`: :class:`Problem` (parameters, bounds, objective,
+  constraints);
+- :mod:`~wptskin.optimise.evaluation`: :func:`evaluate` (one point: objective, margins,
+  cost) and the batches of points, parallel and cached;
+- :mod:`~wptskin.optimise.run`: :func:`optimise` (differential evolution or a bounded
+  local method, parallel, seeded, resumable from a cache of evaluations) and
+  :func:`sensitivity`;
 - :mod:`~wptskin.optimise.pareto`: :func:`pareto_front` over a Sobol sample and
   :func:`is_dominated`.
 """
@@ -20,6 +24,7 @@ from wptskin.optimise.constraints import (
     metal_clearance,
     min_unit_power,
 )
+from wptskin.optimise.evaluation import Evaluation, evaluate
 from wptskin.optimise.objectives import (
     COSTS,
     DENSITY,
@@ -34,14 +39,8 @@ from wptskin.optimise.objectives import (
     worst_gait_efficiency,
 )
 from wptskin.optimise.pareto import ParetoFront, is_dominated, pareto_front
-from wptskin.optimise.run import (
-    Evaluation,
-    OptimisationResult,
-    Problem,
-    evaluate,
-    optimise,
-    sensitivity,
-)
+from wptskin.optimise.problem import Problem
+from wptskin.optimise.run import OptimisationResult, optimise, sensitivity
 
 __all__ = ["CONSTRAINTS", "ism_band", "max_length", "max_mass", "metal_clearance",
            "min_unit_power",

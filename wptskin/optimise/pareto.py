@@ -21,7 +21,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from wptskin.errors import InputError
-from wptskin.optimise.run import Problem, _check_problem, _Runner, _seed
+from wptskin.optimise._checks import checked_seed
+from wptskin.optimise.evaluation import BatchEvaluator
+from wptskin.optimise.problem import Problem, checked_problem
 
 __all__ = ["is_dominated", "pareto_front", "ParetoFront", "SENSES"]
 
@@ -143,12 +145,12 @@ def pareto_front(problem: Problem, objective_b: str | Callable, n: int = 64, see
         The sample, its values and the non-dominated feasible set (``table``) sorted by
         ``b``.
     """
-    problem = _check_problem(problem)
+    problem = checked_problem(problem)
     from wptskin.optimise.objectives import COSTS
 
     if isinstance(n, bool) or not isinstance(n, int | np.integer) or n < 2:
         raise InputError(f"`n` must be a whole number of at least 2; got {n!r}.")
-    seed = _seed(seed)
+    seed = checked_seed(seed)
     if sense_b is None:
         sense_b = "min" if isinstance(objective_b, str) and objective_b in COSTS else "max"
     if sense_b not in SENSES:
@@ -163,9 +165,9 @@ def pareto_front(problem: Problem, objective_b: str | Callable, n: int = 64, see
     lows = np.array([lo for lo, _ in problem.bounds])
     highs = np.array([hi for _, hi in problem.bounds])
     xs = qmc.scale(unit, lows, highs)
-    with _Runner(problem, cache, workers, scheduler, progress, n, desc="pareto a") as ra:
+    with BatchEvaluator(problem, cache, workers, scheduler, progress, n, desc="pareto a") as ra:
         ea = ra.evaluate_many(xs)
-    with _Runner(second, cache, workers, scheduler, progress, n, desc="pareto b") as rb:
+    with BatchEvaluator(second, cache, workers, scheduler, progress, n, desc="pareto b") as rb:
         eb = rb.evaluate_many(xs)
     values = np.array([[a.objective, b.objective] for a, b in zip(ea, eb, strict=True)])
     feasible = np.array([a.feasible and not b.error for a, b in zip(ea, eb, strict=True)])

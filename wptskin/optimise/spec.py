@@ -15,9 +15,11 @@ from wptskin.design import Design
 from wptskin.errors import InputError
 from wptskin.link.measures import Measure
 from wptskin.optimise.constraints import CONSTRAINTS
+from wptskin.optimise.evaluation import evaluate
 from wptskin.optimise.objectives import COSTS, MEASURED_OBJECTIVES, OBJECTIVES
 from wptskin.optimise.pareto import ParetoFront, pareto_front
-from wptskin.optimise.run import OptimisationResult, Problem, evaluate, optimise, sensitivity
+from wptskin.optimise.problem import Problem
+from wptskin.optimise.run import OptimisationResult, optimise, sensitivity
 from wptskin.sweep.parameters import parameter_dimension
 from wptskin.units import to_si
 
