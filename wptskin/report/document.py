@@ -52,7 +52,7 @@ from matplotlib.font_manager import FontProperties
 from wptskin.errors import InputError
 from wptskin.iotools.atomic import atomic_paths
 from wptskin.report.render import HTML_DPI, FigureRenderer, Rendering, draw_pdf, png
-from wptskin.report.tables import Table, _show, _tidy
+from wptskin.report.tables import Table, format_cell, tidy_values
 
 __all__ = ["FigureItem", "TableItem", "TextItem", "PreItem", "Section", "Document",
            "table_item", "render_html", "write_pdf", "write_report", "safe_output_path",
@@ -181,9 +181,9 @@ def table_item(table: Table, caption: str = "") -> TableItem:
     -------
     TableItem
     """
-    rows = [[row.label, *(_show(v, row.unit) for v in _tidy(row.values))]
+    rows = [[row.label, *(format_cell(v, row.unit) for v in tidy_values(row.values))]
             for row in table.rows]
-    notes = [f"{n.label}: {_show(n.values[0], n.unit)}" for n in table.notes]
+    notes = [f"{n.label}: {format_cell(n.values[0], n.unit)}" for n in table.notes]
     text = "\n".join(part for part in (caption, *notes) if part)
     return TableItem(table.title, ["quantity", *table.columns], rows, text)
 

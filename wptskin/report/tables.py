@@ -28,7 +28,8 @@ if TYPE_CHECKING:  # the link (numba, scipy) is not loaded for a design's summar
     from wptskin.link import CoilParameters, LinkSummary
 
 __all__ = ["Row", "Table", "POINTS", "points", "coil_table", "inductance_table", "link_table",
-           "study_table", "reference_table", "metal_table", "width_table"]
+           "study_table", "reference_table", "metal_table", "width_table", "format_cell",
+           "tidy_values"]
 
 #: The display unit of a difference of two efficiencies (fractions [1]): percentage points.
 POINTS = "pts"
@@ -72,10 +73,10 @@ class Table:
         """The table as aligned plain text, values in their display units."""
         cells = [["quantity", *self.columns]]
         for row in self.rows:
-            cells.append([row.label, *(_show(v, row.unit) for v in _tidy(row.values))])
+            cells.append([row.label, *(format_cell(v, row.unit) for v in tidy_values(row.values))])
         widths = [max(len(r[i]) for r in cells) for i in range(len(cells[0]))]
         lines = [self.title, ""]
-        lines += [f"{n.label}: {_show(n.values[0], n.unit)}" for n in self.notes]
+        lines += [f"{n.label}: {format_cell(n.values[0], n.unit)}" for n in self.notes]
         lines.append("")
         for i, r in enumerate(cells):
             lines.append("  ".join(c.ljust(w) for c, w in zip(r, widths, strict=True)).rstrip())
@@ -263,15 +264,42 @@ def _clean(z: np.ndarray) -> np.ndarray:
     return np.where(np.abs(z.imag) < 1e-9 * np.abs(z), z.real + 0j, z)
 
 
-def _tidy(values: tuple) -> tuple:
-    """Numbers below 1e-9 of the row's largest shown as 0 (rounding residue, e.g. 1e-14)."""
+def tidy_values(values: tuple) -> tuple:
+    """A row's values with numbers below 1e-9 of its largest made 0 (rounding residue).
+
+    Parameters
+    ----------
+    values : tuple
+        A :class:`Row`'s values (numbers or text).
+
+    Returns
+    -------
+    tuple
+        The same values, floats smaller than 1e-9 of the largest magnitude (1e-14, say)
+        replaced by 0.0.
+    """
     numbers = [abs(v) for v in values if isinstance(v, (int, float, np.floating))]
     scale = max(numbers, default=0.0)
     return tuple(0.0 if isinstance(v, (float, np.floating)) and abs(v) < 1e-9 * scale else v
                  for v in values)
 
 
-def _show(value, unit: str | None) -> str:
+def format_cell(value, unit: str | None) -> str:
+    """A table cell: a value [SI] in its row's display unit, as :meth:`Table.to_text` shows it.
+
+    Parameters
+    ----------
+    value : float or str
+        The value [SI], or text.
+    unit : str or None
+        The row's display unit (:class:`Row`): None for text, ``""`` for a plain number
+        (4 significant digits), :data:`POINTS` for a difference of efficiencies.
+
+    Returns
+    -------
+    str
+        The cell; ``"-"`` for NaN.
+    """
     if unit is None:
         return str(value)
     if isinstance(value, (float, np.floating)) and np.isnan(value):
