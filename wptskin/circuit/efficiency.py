@@ -19,6 +19,7 @@ from typing import NamedTuple
 import numpy as np
 
 from wptskin import _validate
+from wptskin.circuit._checks import first_offending, impedance_matrix
 from wptskin.errors import InputError, WptskinWarning
 
 __all__ = ["MaxEfficiency", "max_efficiency", "max_efficiency_z"]
@@ -187,7 +188,7 @@ def max_efficiency_z(z, *, reciprocity_rtol: float = 1e-9) -> MaxEfficiency:
     (0.7503, (4.895-89.263j))
     """
     rtol = _validate.non_negative(reciprocity_rtol, "reciprocity_rtol", "dimensionless")
-    zz = _impedance_matrix(z, "z", ports=2)
+    zz = impedance_matrix(z, "z", ports=2)
     z12, z21 = zz[..., 0, 1], zz[..., 1, 0]
     asymmetry = np.abs(z12 - z21)
     scale = np.maximum(np.abs(z12), np.abs(z21))
@@ -234,39 +235,7 @@ def _real(value, name: str, requirement: str, ok) -> np.ndarray:
     arr = arr.astype(float)
     bad = np.isnan(arr) | ~ok(arr)
     if np.any(bad):
-        raise InputError(f"`{name}` must be {requirement}; got {_first(arr, bad)}.")
+        raise InputError(f"`{name}` must be {requirement}; got {first_offending(arr, bad)}.")
     return arr
 
 
-def _first(arr: np.ndarray, bad: np.ndarray) -> str:
-    """The first offending entry of ``arr``, with its index if ``arr`` is an array."""
-    if arr.ndim == 0:
-        return repr(arr.item())
-    index = tuple(int(i) for i in np.argwhere(bad)[0])
-    return f"{arr[index].item()!r} at index {index}"
-
-
-def _impedance_matrix(z, name: str, ports: int | None = None) -> np.ndarray:
-    """Return ``z`` as a complex array of shape (..., N, N), all finite.
-
-    ``ports`` fixes N; otherwise N >= 2 is required. Raises InputError with the
-    package's message template.
-    """
-    try:
-        arr = np.asarray(z)
-        ok_kind = arr.dtype != object and arr.dtype.kind in "biufc"
-    except (ValueError, TypeError):  # ragged nested lists
-        ok_kind = False
-    shape_doc = f"(..., {ports}, {ports})" if ports else "(..., N, N) with N >= 2"
-    if not ok_kind:
-        raise InputError(f"`{name}` must be a numeric array of shape {shape_doc} [ohm]; "
-                         f"got {z!r}.")
-    arr = arr.astype(complex)
-    square = arr.ndim >= 2 and arr.shape[-1] == arr.shape[-2]
-    if not square or (ports and arr.shape[-1] != ports) or arr.shape[-1] < 2:
-        raise InputError(f"`{name}` must have shape {shape_doc}; got shape {arr.shape}.")
-    finite = np.isfinite(arr)
-    if not np.all(finite):
-        raise InputError(f"`{name}` must contain only finite impedances [ohm]; got "
-                         f"{_first(arr, ~finite)}.")
-    return arr

@@ -97,7 +97,13 @@ from dataclasses import dataclass
 import numpy as np
 from scipy import optimize
 
-from wptskin.circuit.efficiency import _first, _impedance_matrix
+from wptskin.circuit._checks import (
+    coil_mapping,
+    coil_roles,
+    impedance_matrix,
+    passive_mask,
+    stacked_impedances,
+)
 from wptskin.errors import InputError, WptskinWarning
 
 __all__ = ["NetworkEfficiency", "NetworkMaxEfficiency", "network_efficiency",
@@ -252,15 +258,17 @@ def network_efficiency(z, driven: int, loads: Mapping, terminations: Mapping | N
     >>> round(res.efficiency, 3), res.load_fractions.round(3)
     (0.811, array([0.406, 0.406]))
     """
-    zz = _impedance_matrix(z, "z")
+    zz = impedance_matrix(z, "z")
     n, batch = zz.shape[-1], zz.shape[:-2]
-    loads = _mapping(loads, "loads")
-    terminations = _mapping({} if terminations is None else terminations, "terminations")
-    d, loaded, resonators = _roles(n, driven, list(loads), list(terminations))
-    zl = _impedances(list(loads.values()), "loads", batch, list(loads))
-    zt = _impedances(list(terminations.values()), "terminations", batch, list(terminations))
-    zs = _impedances([source_impedance], "source_impedance", batch)[..., 0]
-    _warn_unless_passive(zz)
+    loads = coil_mapping(loads, "loads")
+    terminations = coil_mapping({} if terminations is None else terminations,
+                                "terminations")
+    d, loaded, resonators = coil_roles(n, driven, list(loads), list(terminations))
+    zl = stacked_impedances(list(loads.values()), "loads", batch, list(loads))
+    zt = stacked_impedances(list(terminations.values()), "terminations", batch,
+                            list(terminations))
+    zs = stacked_impedances([source_impedance], "source_impedance", batch)[..., 0]
+    passive_mask(zz, LOSS_RTOL)
 
     total = zz.copy()
     diag = np.zeros((*batch, n), dtype=complex)
@@ -350,17 +358,19 @@ def network_max_efficiency(z, driven: int, loaded: Sequence[int],
     >>> round(res.efficiency, 4), res.loads.round(1), res.power_split.round(3)
     (0.8124, array([7.1-89.9j, 7.1-89.9j]), array([0.5, 0.5]))
     """
-    zz = _impedance_matrix(z, "z")
+    zz = impedance_matrix(z, "z")
     n, batch = zz.shape[-1], zz.shape[:-2]
     if isinstance(loaded, np.ndarray) and loaded.ndim == 1:
         loaded = loaded.tolist()
     if isinstance(loaded, (str, bytes, Mapping)) or not isinstance(loaded, Sequence):
         raise InputError(f"`loaded` must be a sequence of coil indices; got {loaded!r}.")
-    terminations = _mapping({} if terminations is None else terminations, "terminations")
-    d, load_idx, resonators = _roles(n, driven, list(loaded), list(terminations),
+    terminations = coil_mapping({} if terminations is None else terminations,
+                                "terminations")
+    d, load_idx, resonators = coil_roles(n, driven, list(loaded), list(terminations),
                                      loads_name="loaded")
-    zt = _impedances(list(terminations.values()), "terminations", batch, list(terminations))
-    ok = _warn_unless_passive(zz, nan=True)
+    zt = stacked_impedances(list(terminations.values()), "terminations", batch,
+                            list(terminations))
+    ok = passive_mask(zz, LOSS_RTOL, nan=True)
 
     points = int(np.prod(batch, dtype=int))
     zf = zz.reshape(points, n, n)
@@ -511,92 +521,6 @@ def _passive_optimum(c_i: np.ndarray) -> np.ndarray | None:
     if not feasible or bound - primal > CERTIFY_RTOL * bound:
         return None
     return top
-
-
-def _mapping(value, name: str) -> dict:
-    if not isinstance(value, Mapping):
-        raise InputError(f"`{name}` must be a mapping of coil index to impedance [ohm]; "
-                         f"got {value!r}.")
-    return dict(value)
-
-
-def _index(value, name: str, n: int) -> int:
-    if isinstance(value, bool) or not isinstance(value, (int, np.integer)):
-        raise InputError(f"`{name}` must be the index of one coil, a whole number from 0 "
-                         f"to {n - 1}; got {value!r}.")
-    if not 0 <= value < n:
-        raise InputError(f"`{name}` must name coils 0 to {n - 1} of `z`; got coil "
-                         f"{int(value)}.")
-    return int(value)
-
-
-def _roles(n: int, driven, loads: list, terminations: list, loads_name: str = "loads"):
-    """Check the roles of the coils; return (driven, loaded, resonators)."""
-    d = _index(driven, "driven", n)
-    loaded = [_index(i, loads_name, n) for i in loads]
-    resonators = [_index(i, "terminations", n) for i in terminations]
-    if not loaded:
-        raise InputError(f"`{loads_name}` must name at least one coil; got none.")
-    if d in loaded:
-        raise InputError(f"`{loads_name}` must not include the driven coil {d}; got coil "
-                         f"{d}.")
-    if len(set(loaded)) != len(loaded):
-        raise InputError(f"`{loads_name}` must name each coil once; got {loaded}.")
-    if d in resonators:
-        raise InputError(f"`terminations` must not include the driven coil {d}; got coil "
-                         f"{d}.")
-    both = sorted(set(loaded) & set(resonators))
-    if both:
-        raise InputError(f"`terminations` must not include a loaded coil; got coil "
-                         f"{both[0]}, also in `{loads_name}`.")
-    missing = sorted(set(range(n)) - {d} - set(loaded) - set(resonators))
-    if missing:
-        raise InputError(f"`terminations` must give every coil that is neither driven nor "
-                         f"loaded a termination; got none for coils {missing} (an open "
-                         "coil carries no current: leave it out of `z`).")
-    return d, loaded, resonators
-
-
-def _impedances(values: list, name: str, batch: tuple, keys: list | None = None):
-    """Stack impedances [ohm] into shape (*batch, len(values)): finite, Re >= 0."""
-    out = np.zeros((*batch, len(values)), dtype=complex)
-    for j, value in enumerate(values):
-        label = name if keys is None else f"{name}[{keys[j]}]"
-        try:
-            arr = np.asarray(value)
-            numeric = arr.dtype != object and arr.dtype.kind in "biufc"
-        except (ValueError, TypeError):
-            numeric = False
-        if not numeric:
-            raise InputError(f"`{label}` must be an impedance [ohm], a complex number or "
-                             f"array; got {value!r}.")
-        arr = arr.astype(complex)
-        bad = ~np.isfinite(arr) | (arr.real < 0)
-        if np.any(bad):
-            raise InputError(f"`{label}` must be finite with a non-negative real part "
-                             f"[ohm]; got {_first(arr, bad)}.")
-        try:
-            out[..., j] = np.broadcast_to(arr, batch)
-        except ValueError as err:
-            raise InputError(f"`{label}` must be a scalar or broadcast to the shape "
-                             f"{batch} of `z`'s leading axes; got shape {arr.shape}.") from err
-    return out
-
-
-def _warn_unless_passive(zz: np.ndarray, nan: bool = False) -> np.ndarray:
-    """Mask (flattened over the leading axes) of points whose Hermitian part is PSD."""
-    herm = (zz + np.conj(np.swapaxes(zz, -1, -2))) / 2
-    lowest = np.linalg.eigvalsh(herm)[..., 0].reshape(-1)
-    scale = np.max(np.abs(zz), axis=(-2, -1)).reshape(-1)
-    ok = lowest >= -LOSS_RTOL * scale
-    if not np.all(ok):
-        bad = np.count_nonzero(~ok)
-        then = ("their results are NaN" if nan else
-                "the efficiency there may lie outside [0, 1]")
-        warnings.warn(f"`z` is not passive at {bad} of {ok.size} points (its Hermitian "
-                      f"part (Z + Z^H) / 2 has an eigenvalue down to {lowest.min():.3g} "
-                      f"ohm); {then}.", WptskinWarning, stacklevel=3)
-    return ok
 
 
 def _solve(total: np.ndarray, rhs: np.ndarray) -> np.ndarray:

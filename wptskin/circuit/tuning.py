@@ -23,7 +23,8 @@ from typing import NamedTuple
 import numpy as np
 
 from wptskin import _validate
-from wptskin.circuit.twoport import Compensation, _two_port
+from wptskin.circuit._checks import two_port
+from wptskin.circuit.twoport import Compensation
 from wptskin.errors import InputError, WptskinWarning
 
 __all__ = ["ISM_BAND", "ISM_BANDS", "IsmBand", "ism_band", "nearest_ism_band", "TOPOLOGIES",
@@ -340,7 +341,7 @@ def compensate(z, frequency, topology, load_resistance=None) -> tuple[Compensati
     >>> np.round(input_impedance(z, 6.78e6, 10.0, tx, rx), 3)
     np.complex128(6.402-0j)
     """
-    z = _two_port(z)
+    z = two_port(z)
     omega = 2 * np.pi * _validate.positive_values(frequency, "frequency", "frequency")
     inductance = z.imag / np.asarray(omega)[..., None, None]
     caps = topology_capacitances(inductance[..., 0, 0], inductance[..., 1, 1],

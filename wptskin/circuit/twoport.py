@@ -27,15 +27,28 @@ A series-series link at resonance (L_TX = 2.5 uH, L_RX = 2.1 uH, M = 0.17 uH):
 
 from __future__ import annotations
 
-import warnings
 from dataclasses import dataclass
 from typing import NamedTuple
 
 import numpy as np
 
 from wptskin import _validate
-from wptskin.circuit.impedance import with_capacitor
-from wptskin.errors import InputError, WptskinWarning
+from wptskin.circuit._checks import (
+    angular_frequency,
+    check_broadcast,
+    lossy_input,
+    open_circuit_voltage,
+    passive_impedance,
+    side_pair,
+    two_port,
+)
+from wptskin.circuit._twoport_kernels import (
+    compensated,
+    resistive_optimum,
+    resonant_frequencies,
+    solve_per_ampere,
+)
+from wptskin.errors import InputError
 
 __all__ = ["Compensation", "OperatingPoint", "ResistiveOptimum", "DetuningCost",
            "compensated_z", "input_impedance", "efficiency_at_load", "operating_point",
@@ -235,9 +248,9 @@ def compensated_z(z, frequency, tx: Compensation | None = None,
     >>> np.round(zc[1, 1], 9)
     np.complex128(0.7+0j)
     """
-    z, omega = _two_port(z), _omega(frequency)
-    _check_broadcast(z, omega, 0.0, tx, rx)
-    return _compensated(z, omega, tx, rx)
+    z, omega = two_port(z), angular_frequency(frequency)
+    check_broadcast(z, omega, 0.0, tx, rx)
+    return compensated(z, omega, tx, rx)
 
 
 def input_impedance(z, frequency, load, tx: Compensation | None = None,
@@ -278,7 +291,7 @@ def input_impedance(z, frequency, load, tx: Compensation | None = None,
     >>> np.round(input_impedance(z, 6.78e6, 10.0, tx, rx), 3)
     np.complex128(6.402-0j)
     """
-    return _solve(*_checked(z, frequency, load, tx, rx)).input_impedance
+    return solve_per_ampere(*_checked(z, frequency, load, tx, rx)).input_impedance
 
 
 def efficiency_at_load(z, frequency, load, tx: Compensation | None = None,
@@ -326,7 +339,7 @@ def efficiency_at_load(z, frequency, load, tx: Compensation | None = None,
     >>> np.round(efficiency_at_load(z, 6.78e6, [5.0, 10.0, 20.0], rx=rx), 3)
     array([0.754, 0.716, 0.607])
     """
-    return _solve(*_checked(z, frequency, load, tx, rx)).efficiency
+    return solve_per_ampere(*_checked(z, frequency, load, tx, rx)).efficiency
 
 
 def operating_point(z, frequency, load, tx: Compensation | None = None,
@@ -381,9 +394,9 @@ def operating_point(z, frequency, load, tx: Compensation | None = None,
     array([59.5, 33.8])
     """
     checked = _checked(z, frequency, load, tx, rx)
-    z_s = _passive_impedance(source_impedance, "source_impedance")
-    v_s = _source_voltage(source_voltage, available_power, z_s)
-    unit = _solve(*checked)
+    z_s = passive_impedance(source_impedance, "source_impedance")
+    v_s = open_circuit_voltage(source_voltage, available_power, z_s)
+    unit = solve_per_ampere(*checked)
     i_in = v_s / (z_s + unit.input_impedance)
     return OperatingPoint(
         input_impedance=np.broadcast_to(unit.input_impedance, np.shape(i_in)),
@@ -438,7 +451,8 @@ def best_resistive_load(z, frequency, tx: Compensation | None = None,
     >>> round(float(opt.resistance), 3), round(float(opt.efficiency), 4)
     (4.997, 0.7542)
     """
-    return _best_resistive_load(_lossy_input(compensated_z(z, frequency, tx, rx)))
+    zc = compensated_z(z, frequency, tx, rx)
+    return ResistiveOptimum(*resistive_optimum(lossy_input(zc)))
 
 
 def detuning_cost(z, frequency, load, fixed: tuple[Compensation | None, Compensation | None],
@@ -499,214 +513,29 @@ def detuning_cost(z, frequency, load, fixed: tuple[Compensation | None, Compensa
     >>> np.round(cost.resonance_shift / 1e3, 1)  # [kHz]
     array([-99.5,   0. ])
     """
-    z_s = _passive_impedance(source_impedance, "source_impedance")
-    fixed, tuned = _side_pair(fixed, "fixed"), _side_pair(tuned, "tuned")
+    z_s = passive_impedance(source_impedance, "source_impedance")
+    fixed, tuned = side_pair(fixed, "fixed"), side_pair(tuned, "tuned")
     z, omega, load, *_ = _checked(z, frequency, load, *tuned)
-    now = _solve(*_checked(z, frequency, load, *fixed))
-    ref = _solve(z, omega, load, *tuned)
+    now = solve_per_ampere(*_checked(z, frequency, load, *fixed))
+    ref = solve_per_ampere(z, omega, load, *tuned)
     power_now = np.abs(now.load_current / (z_s + now.input_impedance)) ** 2
     power_ref = np.abs(ref.load_current / (z_s + ref.input_impedance)) ** 2
-    best = _best_resistive_load(_lossy_input(_compensated(z, omega, *fixed)))
-    shift = _resonant_frequency(z, omega, fixed) - _resonant_frequency(z, omega, tuned)
+    best = ResistiveOptimum(*resistive_optimum(lossy_input(compensated(z, omega, *fixed))))
+    shift = resonant_frequencies(z, omega, fixed) - resonant_frequencies(z, omega, tuned)
     return DetuningCost(efficiency=now.efficiency, efficiency_tuned=ref.efficiency,
                         best_resistance=best.resistance,
                         efficiency_best_resistance=best.efficiency,
                         load_power_ratio=power_now / power_ref, resonance_shift=shift)
 
 
-# --- kernels: validated arrays in, arrays out -------------------------------------------
-
-class _Solution(NamedTuple):
-    """Phasors of the link per ampere into the input port."""
-
-    input_impedance: np.ndarray
-    load_voltage: np.ndarray
-    load_current: np.ndarray
-    coil_voltage: np.ndarray
-    coil_current: np.ndarray
-    capacitor_voltage: np.ndarray
-    capacitor_current: np.ndarray
-
-    @property
-    def efficiency(self) -> np.ndarray:
-        return np.real(self.load_voltage * np.conj(self.load_current)) / np.real(
-            self.input_impedance)
-
-
-def _solve(z, omega, load, tx, rx) -> _Solution:
-    """Solve the circuit for 1 A into the input port (see :func:`input_impedance`)."""
-    z11, z12, z21, z22 = z[..., 0, 0], z[..., 0, 1], z[..., 1, 0], z[..., 1, 1]
-    zc1 = None if tx is None else _capacitor_impedance(tx, omega)
-    zc2 = None if rx is None else _capacitor_impedance(rx, omega)
-    z_rx = _terminated(zc2, rx, load)
-    z_coil = z11 - z12 * z21 / (z22 + z_rx)
-    ones = np.ones_like(z_coil)
-    if tx is None:
-        z_in, i1, i_c1, v_c1 = z_coil, ones, 0 * ones, 0 * ones
-    elif tx.topology == "series":
-        z_in, i1, i_c1, v_c1 = z_coil + zc1, ones, ones, zc1 * ones
-    else:
-        share = 1 / (zc1 + z_coil)
-        z_in, i1, i_c1 = zc1 * z_coil * share, zc1 * share, z_coil * share
-        v_c1 = z_in
-    i2 = -z21 * i1 / (z22 + z_rx)
-    if rx is None:
-        i_load, i_c2, v_c2 = -i2, 0 * i2, 0 * i2
-    elif rx.topology == "series":
-        i_load, i_c2, v_c2 = -i2, -i2, -zc2 * i2
-    else:
-        share = 1 / (zc2 + load)
-        i_load, i_c2 = -i2 * zc2 * share, -i2 * load * share
-        v_c2 = zc2 * i_c2
-    return _Solution(
-        input_impedance=z_in, load_voltage=load * i_load, load_current=i_load,
-        coil_voltage=_pair(z11 * i1 + z12 * i2, z21 * i1 + z22 * i2),
-        coil_current=_pair(i1, i2), capacitor_voltage=_pair(v_c1, v_c2),
-        capacitor_current=_pair(i_c1, i_c2))
-
-
-def _compensated(z, omega, tx, rx):
-    for port, comp in enumerate((tx, rx)):
-        if comp is not None:
-            z = with_capacitor(z, port, comp.topology, _capacitor_impedance(comp, omega))
-    return z
-
-
-def _terminated(zc, comp, load):
-    """Impedance of the RX network (capacitor and load) seen from the RX coil."""
-    if comp is None:
-        return load
-    if comp.topology == "series":
-        return zc + load
-    return zc * load / (zc + load)
-
-
-def _best_resistive_load(zc) -> ResistiveOptimum:
-    z11, z12, z21, z22 = zc[..., 0, 0], zc[..., 0, 1], zc[..., 1, 0], zc[..., 1, 1]
-    a = z11.real
-    b = 2 * z11.real * z22.real - np.real(z12 * z21)
-    c = z11.real * np.abs(z22) ** 2 - np.real(z12 * z21 * np.conj(z22))
-    return ResistiveOptimum(resistance=np.sqrt(c / a),
-                            efficiency=np.abs(z21) ** 2 / (b + 2 * np.sqrt(a * c)))
-
-
-def _resonant_frequency(z, omega, compensations) -> np.ndarray:
-    """1 / (2 pi sqrt(L C)) of each side, L = Im(z_ii) / omega [Hz].
-
-    NaN on a side without a capacitor or with Im(z_ii) <= 0 (not an inductor).
-    """
-    sides = []
-    for port, comp in enumerate(compensations):
-        inductance = z[..., port, port].imag / omega
-        if comp is None:
-            sides.append(np.full(np.shape(inductance), np.nan))
-        else:
-            with np.errstate(invalid="ignore", divide="ignore"):
-                product = np.where(inductance > 0, inductance * comp.capacitance, np.nan)
-                sides.append(1 / (2 * np.pi * np.sqrt(product)))
-    return _pair(*sides)
-
-
-def _lossy_input(zc) -> np.ndarray:
-    """``zc`` if its input port is lossy (needed for a finite best resistive load)."""
-    if np.any(zc[..., 0, 0].real <= 0):
-        raise InputError("`z` must have a lossy input port (Re Z_11 > 0 with the "
-                         "capacitors) for a best resistive load; got Re Z_11 = "
-                         f"{np.min(zc[..., 0, 0].real)!r} ohm.")
-    return zc
-
-
-def _capacitor_impedance(comp: Compensation, omega):
-    return comp.esr + 1 / (1j * omega * comp.capacitance)
-
-
-def _pair(first, second) -> np.ndarray:
-    """Stack TX and RX values on a last axis of length 2."""
-    return np.stack(np.broadcast_arrays(first, second), axis=-1)
-
-
-# --- validation ---------------------------------------------------------------------------
+# --- validation (the checks themselves are in circuit/_checks.py) ---------------------------
 
 def _checked(z, frequency, load, tx, rx):
     """Validate the inputs of a link at a load; return them as arrays."""
     for name, comp in (("tx", tx), ("rx", rx)):
         if comp is not None and not isinstance(comp, Compensation):
             raise InputError(f"`{name}` must be a Compensation or None; got {comp!r}.")
-    z, omega = _two_port(z), _omega(frequency)
-    load = _passive_impedance(load, "load")
-    _check_broadcast(z, omega, load, tx, rx)
+    z, omega = two_port(z), angular_frequency(frequency)
+    load = passive_impedance(load, "load")
+    check_broadcast(z, omega, load, tx, rx)
     return z, omega, load, tx, rx
-
-
-def _side_pair(value, name) -> tuple:
-    """``value`` as a (tx, rx) pair of Compensation or None."""
-    if not isinstance(value, tuple | list) or len(value) != 2:
-        raise InputError(f"`{name}` must be a (tx, rx) pair of Compensation or None; "
-                         f"got {value!r}.")
-    return tuple(value)
-
-
-def _two_port(z) -> np.ndarray:
-    try:
-        arr = np.asarray(z, dtype=complex)
-    except (TypeError, ValueError) as err:
-        raise InputError(f"`z` must be a complex array of shape (..., 2, 2) [ohm]; "
-                         f"got {z!r}.") from err
-    if arr.ndim < 2 or arr.shape[-2:] != (2, 2):
-        raise InputError(f"`z` must have shape (..., 2, 2); got shape {arr.shape}.")
-    if not np.all(np.isfinite(arr)):
-        raise InputError("`z` must contain only finite impedances [ohm]; got "
-                         f"{arr[~np.isfinite(arr)][0]!r} among them.")
-    if np.any(np.diagonal(arr, axis1=-2, axis2=-1).real < 0):
-        warnings.warn("`z` has a coil with negative resistance: the two-port is active, "
-                      "and efficiencies may exceed 1.", WptskinWarning, stacklevel=4)
-    return arr
-
-
-def _omega(frequency) -> np.ndarray:
-    return 2 * np.pi * _validate.positive_values(frequency, "frequency", "frequency")
-
-
-def _passive_impedance(value, name) -> np.ndarray:
-    try:
-        arr = np.asarray(value, dtype=complex)
-    except (TypeError, ValueError) as err:
-        raise InputError(f"`{name}` must be a complex impedance [ohm]; got {value!r}.") \
-            from err
-    bad = ~np.isfinite(arr) | (arr.real < 0)
-    if np.any(bad):
-        raise InputError(f"`{name}` must be a passive impedance (finite, real part >= 0) "
-                         f"[ohm]; got {arr[bad][0]!r}.")
-    return arr
-
-
-def _source_voltage(source_voltage, available_power, z_s) -> np.ndarray:
-    if (source_voltage is None) == (available_power is None):
-        raise InputError("`source_voltage` or `available_power` must be given, exactly one "
-                         f"of them; got source_voltage={source_voltage!r}, "
-                         f"available_power={available_power!r}.")
-    if source_voltage is not None:
-        v_s = np.asarray(source_voltage, dtype=complex)
-        if not np.all(np.isfinite(v_s)):
-            raise InputError(f"`source_voltage` must be finite [V]; got {source_voltage!r}.")
-        return v_s
-    power = _validate.positive_values(available_power, "available_power", "power")
-    if np.any(z_s.real <= 0):
-        raise InputError("`source_impedance` must have a positive real part when "
-                         f"`available_power` is given [ohm]; got {z_s!r}.")
-    return np.sqrt(8 * z_s.real * power) + 0j
-
-
-def _check_broadcast(z, omega, load, tx, rx) -> None:
-    shapes = {"z[..., :, :]": z.shape[:-2], "frequency": np.shape(omega),
-              "load": np.shape(load)}
-    for side, comp in (("tx", tx), ("rx", rx)):
-        if comp is not None:
-            shapes[f"{side}.capacitance"] = np.shape(comp.capacitance)
-            shapes[f"{side}.esr"] = np.shape(comp.esr)
-    try:
-        np.broadcast_shapes(*shapes.values())
-    except ValueError as err:
-        listed = ", ".join(f"{k} {v}" for k, v in shapes.items())
-        raise InputError(f"`frequency`, `load` and the capacitors must broadcast against "
-                         f"the leading axes of `z`; got shapes {listed}.") from err
