@@ -5,6 +5,8 @@
 (``None``: derived from the design by :mod:`wptskin.studies`). :class:`Reference` is the
 ``[reference]`` table: values measured on a built skin (a paper's, a bench's) that the
 report sets beside the model's. A design without one is compared with nothing.
+:class:`OptimiseSpec` is the ``[optimise]`` table: an optimisation the design asks for, as
+written (checked and converted by :mod:`wptskin.optimise`).
 """
 
 from __future__ import annotations
@@ -16,7 +18,8 @@ import numpy as np
 from wptskin import _validate
 from wptskin.errors import InputError
 
-__all__ = ["StudyOptions", "CoilReference", "Reference", "STUDY_NAMES", "STUDY_SETTINGS"]
+__all__ = ["StudyOptions", "CoilReference", "Reference", "OptimiseSpec", "STUDY_NAMES",
+           "STUDY_SETTINGS"]
 
 #: The report's sections, each a study a design file may configure or switch off.
 STUDY_NAMES = ("summary", "geometry", "coils", "width", "distance", "bending", "objects",
@@ -154,3 +157,44 @@ class Reference:
         for name in ("input_power", "delivered_power"):
             if getattr(self, name) is not None:
                 _validate.positive(getattr(self, name), name, "power")
+
+
+@dataclass(frozen=True)
+class OptimiseSpec:
+    """What a design file asks to optimise (checked and converted by wptskin.optimise).
+
+    Parameters
+    ----------
+    objective : str
+        The objective's name.
+    parameters : dict of str to (str, str)
+        Each parameter's bounds as written (quantities with units).
+    constraints : dict of str to value
+        Constraint names and their limits as written.
+    method : str
+        "differential_evolution" or "local".
+    seed : int
+        Random seed.
+    maxiter : int
+        Iterations (generations).
+    popsize : int
+        Population size multiplier of differential evolution.
+    pareto : tuple of str or None
+        Two objectives for a Pareto front.
+    samples : int
+        Designs sampled for the Pareto front.
+    measure : str or None
+        The measure of an efficiency objective (:mod:`wptskin.link.measures`, e.g.
+        ``"pair_direct"``); None: how the design is driven.
+    """
+
+    objective: str
+    parameters: dict
+    constraints: dict = field(default_factory=dict)
+    method: str = "differential_evolution"
+    seed: int = 0
+    maxiter: int = 20
+    popsize: int = 8
+    pareto: tuple | None = None
+    samples: int = 32
+    measure: str | None = None
