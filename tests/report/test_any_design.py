@@ -18,7 +18,8 @@ from wptskin.cli import main
 from wptskin.design.specs import StudyOptions
 from wptskin.iotools import read_design
 from wptskin.report.build import build_document, write_design_report
-from wptskin.report.document import FigureItem, render_html
+from wptskin.report.document import FigureItem
+from wptskin.report.html import render_html
 
 DESIGNS = ["short_three_turn", "single_unit", "five_units", "hf_13mhz", "parallel_tuned"]
 

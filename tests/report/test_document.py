@@ -23,14 +23,11 @@ from wptskin.report.document import (
     Section,
     TableItem,
     TextItem,
-    _table_lines,
-    _wrap,
-    render_html,
-    safe_output_path,
     table_item,
-    write_pdf,
-    write_report,
 )
+from wptskin.report.html import render_html
+from wptskin.report.output import safe_output_path, write_report
+from wptskin.report.pdf import _table_lines, _wrap, write_pdf
 from wptskin.report.tables import coil_table
 
 matplotlib.use("Agg")
@@ -368,14 +365,14 @@ def test_pdf_text_lines_are_drawn_as_text_artists_draw_them(monkeypatch):
     # matplotlib Text artist per line gives (the earlier way), byte for byte.
     from matplotlib.backends.backend_pdf import PdfFile
 
-    from wptskin.report import document
+    from wptskin.report import pdf
     from wptskin.report.render import draw_pdf
 
     monkeypatch.setenv("SOURCE_DATE_EPOCH", "0")
     doc = text_document()
     direct = io.BytesIO()
-    document._pdf_file(doc, direct)
-    pages = document._layout(doc)
+    pdf.render_pdf(doc, direct)
+    pages = pdf._layout(doc)
     assert len(pages) == 3 and all(not p.placed for p in pages)
     assert sum(len(p.lines) for p in pages) > 40
     artists = io.BytesIO()
@@ -385,8 +382,8 @@ def test_pdf_text_lines_are_drawn_as_text_artists_draw_them(monkeypatch):
         for page in pages:
             for x, y, text, style in page.lines:
                 page.figure.text(x, y, text, ha="left", va="baseline",
-                                 **document._STYLES[style])
-            file.newPage(*document._PAGE)
+                                 **pdf._STYLES[style])
+            file.newPage(*pdf._PAGE)
             draw_pdf(file, page.figure)
             file.endStream()
         file.finalize()

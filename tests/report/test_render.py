@@ -12,7 +12,8 @@ from matplotlib.layout_engine import ConstrainedLayoutEngine
 
 from wptskin.errors import InputError
 from wptskin.report import render
-from wptskin.report.document import Document, FigureItem, Section, TextItem, write_report
+from wptskin.report.document import Document, FigureItem, Section, TextItem
+from wptskin.report.output import write_report
 from wptskin.report.render import (
     HTML_DPI,
     FigureRenderer,

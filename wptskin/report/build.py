@@ -3,7 +3,7 @@
 :func:`build_document` runs the named studies (:mod:`wptskin.studies`), draws them and
 collects them with the design's tables, measurement overlays, power budget, assumptions
 and provenance into a :class:`~wptskin.report.document.Document`;
-:func:`write_design_report` writes it (:func:`~wptskin.report.document.write_report`).
+:func:`write_design_report` writes it (:func:`~wptskin.report.output.write_report`).
 """
 
 from __future__ import annotations
@@ -32,10 +32,10 @@ from wptskin.report.document import (
     TableItem,
     TextItem,
     table_item,
-    write_report,
 )
 from wptskin.report.marks import Mark
 from wptskin.report.measurement_section import measurement_section
+from wptskin.report.output import write_report
 from wptskin.units import format_quantity
 
 __all__ = ["build_document", "write_design_report", "assumptions", "section", "SECTIONS",
