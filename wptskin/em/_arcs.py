@@ -24,7 +24,7 @@ import math
 import numba
 import numpy as np
 
-from wptskin.em._segments import _GK_WG, _GK_WK, _GK_X, _cross, _dot, _inner, _sub
+from wptskin.em._segments import GK_WG, GK_WK, GK_X, cross3, dot3, segment_inner, sub3
 
 __all__ = ["carlson_rf", "carlson_rd", "arc_inner", "arcs_lines_sum", "arcs_arcs_sum",
            "arcs_self_sum", "TOLERANCE"]
@@ -99,12 +99,12 @@ def arc_inner(p, tau, arc, a2):
     e1 = (arc[3], arc[4], arc[5])
     e2 = (arc[6], arc[7], arc[8])
     r, sweep = arc[9], arc[10]
-    d = _sub(p, c)
-    n = _cross(e1, e2)
-    r1, r2, z = _dot(d, e1), _dot(d, e2), _dot(d, n)
+    d = sub3(p, c)
+    n = cross3(e1, e2)
+    r1, r2, z = dot3(d, e1), dot3(d, e2), dot3(d, n)
     rho = math.hypot(r1, r2)
     psi = math.atan2(r2, r1)
-    alpha, beta = _dot(tau, e1), _dot(tau, e2)
+    alpha, beta = dot3(tau, e1), dot3(tau, e2)
     cos_c = beta * math.cos(psi) - alpha * math.sin(psi)
     sin_c = -(alpha * math.cos(psi) + beta * math.sin(psi))
     big_a = rho * rho + r * r + z * z + a2
@@ -137,10 +137,10 @@ def _integrand(phi, arc_a, kind, other, a2):
     p, t = _arc_point(arc_a, phi)
     if kind == 0:
         q0 = (other[0], other[1], other[2])
-        v = _sub((other[3], other[4], other[5]), q0)
-        m = math.sqrt(_dot(v, v))
+        v = sub3((other[3], other[4], other[5]), q0)
+        m = math.sqrt(dot3(v, v))
         b = (v[0] / m, v[1] / m, v[2] / m)
-        inner = _dot(t, b) * _inner(0.0, p, t, q0, b, m, a2)
+        inner = dot3(t, b) * segment_inner(0.0, p, t, q0, b, m, a2)
     else:
         inner = arc_inner(p, t, other, a2)
     return arc_a[9] * inner
@@ -175,14 +175,14 @@ def _over_arc(arc_a, kind, other, a2):
         lo, hi = stack.pop()
         half, mid = 0.5 * (hi - lo), 0.5 * (hi + lo)
         centre = _integrand(mid, arc_a, kind, other, a2)
-        kronrod, gauss, absolute = _GK_WK[7] * centre, _GK_WG[7] * centre, _GK_WK[7] * abs(
+        kronrod, gauss, absolute = GK_WK[7] * centre, GK_WG[7] * centre, GK_WK[7] * abs(
             centre)
         for k in range(7):
-            f1 = _integrand(mid - half * _GK_X[k], arc_a, kind, other, a2)
-            f2 = _integrand(mid + half * _GK_X[k], arc_a, kind, other, a2)
-            kronrod += _GK_WK[k] * (f1 + f2)
-            gauss += _GK_WG[k] * (f1 + f2)
-            absolute += _GK_WK[k] * (abs(f1) + abs(f2))
+            f1 = _integrand(mid - half * GK_X[k], arc_a, kind, other, a2)
+            f2 = _integrand(mid + half * GK_X[k], arc_a, kind, other, a2)
+            kronrod += GK_WK[k] * (f1 + f2)
+            gauss += GK_WG[k] * (f1 + f2)
+            absolute += GK_WK[k] * (abs(f1) + abs(f2))
         size = max(size, absolute * half * sweep / (hi - lo))
         if abs(kronrod - gauss) * half <= TOLERANCE * size or half < 1e-12 * sweep:
             result += kronrod * half

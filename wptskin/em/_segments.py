@@ -37,7 +37,8 @@ import numba
 import numpy as np
 
 __all__ = ["neumann_segments", "neumann_sum", "neumann_self_sum", "self_segment", "pair",
-           "PARALLEL_SIN", "GENERAL_SIN"]
+           "PARALLEL_SIN", "GENERAL_SIN", "segment_inner", "sub3", "dot3", "cross3", "GK_X",
+           "GK_WK", "GK_WG"]
 
 #: Below this sine of the angle between two segments they are treated as parallel.
 PARALLEL_SIN = 1e-13
@@ -48,17 +49,20 @@ _jit = numba.njit(cache=True, nogil=True)
 
 
 @_jit
-def _sub(a, b):
+def sub3(a, b):
+    """The difference a - b of two 3-vectors (tuples or arrays), as a tuple."""
     return (a[0] - b[0], a[1] - b[1], a[2] - b[2])
 
 
 @_jit
-def _dot(a, b):
+def dot3(a, b):
+    """The dot product a . b of two 3-vectors."""
     return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 
 
 @_jit
-def _cross(a, b):
+def cross3(a, b):
+    """The cross product a x b of two 3-vectors, as a tuple."""
     return (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
 
 
@@ -69,7 +73,7 @@ def _scale(a, k):
 
 @_jit
 def _norm(a):
-    return math.sqrt(_dot(a, a))
+    return math.sqrt(dot3(a, a))
 
 
 @_jit
@@ -99,10 +103,10 @@ def pair(p0, p1, q0, q1, a2=0.0):
     q0, q1 = (q0[0], q0[1], q0[2]), (q1[0], q1[1], q1[2])
     if a2 == 0.0 and (_same(p0, q0) or _same(p0, q1) or _same(p1, q0) or _same(p1, q1)):
         return _meeting(p0, p1, q0, q1)
-    u = _sub(p1, p0)
-    v = _sub(q1, q0)
+    u = sub3(p1, p0)
+    v = sub3(q1, q0)
     l, m = _norm(u), _norm(v)
-    sin = _norm(_cross(u, v)) / (l * m)
+    sin = _norm(cross3(u, v)) / (l * m)
     if sin < PARALLEL_SIN:
         return _parallel(p0, p1, q0, q1, a2)
     if sin >= GENERAL_SIN:
@@ -115,15 +119,15 @@ def _meeting(p0, p1, q0, q1):
     """Segments sharing an end point, both re-directed away from it (Grover 1946)."""
     a_leaves = _same(p0, q0) or _same(p0, q1)
     vertex = p0 if a_leaves else p1
-    a = _sub(p1 if a_leaves else p0, vertex)
+    a = sub3(p1 if a_leaves else p0, vertex)
     b_leaves = _same(q0, vertex)
-    b = _sub(q1 if b_leaves else q0, vertex)
+    b = sub3(q1 if b_leaves else q0, vertex)
     sign = 1.0 if a_leaves == b_leaves else -1.0
     l, m = _norm(a), _norm(b)
     # 1 - cos from the difference of the unit vectors keeps precision at small angles.
-    diff = _sub(_scale(a, 1.0 / l), _scale(b, 1.0 / m))
-    one_minus_cos = 0.5 * _dot(diff, diff)
-    r = _norm(_sub(a, b))
+    diff = sub3(_scale(a, 1.0 / l), _scale(b, 1.0 / m))
+    one_minus_cos = 0.5 * dot3(diff, diff)
+    r = _norm(sub3(a, b))
     # I = cos [l ln((l + m + R)/(l - m + R)) + m ln((l + m + R)/(m - l + R))].
     den_l = _diff_plus_r(l, m, r, one_minus_cos)
     den_m = _diff_plus_r(m, l, r, one_minus_cos)
@@ -145,16 +149,16 @@ def _diff_plus_r(x, y, r, one_minus_cos):
 @_jit
 def _parallel(p0, p1, q0, q1, a2):
     """Parallel segments: Grover's alpha-beta-gamma-delta formula (collinear included)."""
-    u = _sub(p1, p0)
+    u = sub3(p1, p0)
     l = _norm(u)
     e = _scale(u, 1.0 / l)
-    v = _sub(q1, q0)
+    v = sub3(q1, q0)
     m = _norm(v)
-    sign = 1.0 if _dot(v, e) > 0 else -1.0
-    rel = _sub(q0 if sign > 0 else q1, p0)  # B re-directed along A
-    o = _dot(rel, e)
-    perp = _sub(rel, _scale(e, o))
-    d = math.sqrt(_dot(perp, perp) + a2)
+    sign = 1.0 if dot3(v, e) > 0 else -1.0
+    rel = sub3(q0 if sign > 0 else q1, p0)  # B re-directed along A
+    o = dot3(rel, e)
+    perp = sub3(rel, _scale(e, o))
+    d = math.sqrt(dot3(perp, perp) + a2)
     if d == 0.0 and o < l and o + m > 0.0:  # collinear and overlapping
         return math.inf
     return sign * (_primitive(o + m, d) - _primitive(o + m - l, d) - _primitive(o, d)
@@ -177,20 +181,20 @@ def _primitive(x, d):
 @_jit
 def _general(p0, p1, q0, q1, a2):
     """Segments at an angle: the antiderivative in common-perpendicular coordinates."""
-    u, v = _sub(p1, p0), _sub(q1, q0)
+    u, v = sub3(p1, p0), sub3(q1, q0)
     l, m = _norm(u), _norm(v)
     a, b = _scale(u, 1.0 / l), _scale(v, 1.0 / m)
-    c = _dot(a, b)
+    c = dot3(a, b)
     if c == 0.0:  # perpendicular: dl_A . dl_B vanishes everywhere
         return 0.0
-    n = _cross(a, b)
-    s2 = _dot(n, n)
+    n = cross3(a, b)
+    s2 = dot3(n, n)
     s = math.sqrt(s2)
-    w = _sub(p0, q0)
-    aw, bw = _dot(a, w), _dot(b, w)
+    w = sub3(p0, q0)
+    aw, bw = dot3(a, w), dot3(b, w)
     foot_a = (c * bw - aw) / s2  # parameters of the common perpendicular's feet
     foot_b = (bw - c * aw) / s2
-    d = math.sqrt((_dot(w, n) / s) ** 2 + a2)
+    d = math.sqrt((dot3(w, n) / s) ** 2 + a2)
     x0, x1 = -foot_a, l - foot_a
     y0, y1 = -foot_b, m - foot_b
     return c * (_corner(x1, y1, c, s, d) - _corner(x0, y1, c, s, d)
@@ -222,12 +226,12 @@ def _x_log(x, proj, r, s, d):
 
 
 @_jit
-def _inner(t, p0, a, q0, b, m, a2):
+def segment_inner(t, p0, a, q0, b, m, a2):
     """Integral over B (from q0 along unit b, length m) of dt'/sqrt(|p - q|^2 + a2) [1]."""
-    rel = _sub((p0[0] + t * a[0], p0[1] + t * a[1], p0[2] + t * a[2]), q0)
-    along = _dot(rel, b)
-    perp = _sub(rel, _scale(b, along))
-    h = math.sqrt(_dot(perp, perp) + a2)
+    rel = sub3((p0[0] + t * a[0], p0[1] + t * a[1], p0[2] + t * a[2]), q0)
+    along = dot3(rel, b)
+    perp = sub3(rel, _scale(b, along))
+    h = math.sqrt(dot3(perp, perp) + a2)
     if h > 0.0:
         return math.asinh((m - along) / h) + math.asinh(along / h)
     near, far = min(abs(along), abs(m - along)), max(abs(along), abs(m - along))
@@ -235,25 +239,25 @@ def _inner(t, p0, a, q0, b, m, a2):
 
 
 # Gauss-Kronrod 7-15 nodes on [-1, 1] (positive half; the last is 0) and weights.
-_GK_X = np.array([0.991455371120812639, 0.949107912342758525, 0.864864423359769073,
+GK_X = np.array([0.991455371120812639, 0.949107912342758525, 0.864864423359769073,
                   0.741531185599394440, 0.586087235467691130, 0.405845151377397167,
                   0.207784955007898468, 0.0])
-_GK_WK = np.array([0.022935322010529225, 0.063092092629978553, 0.104790010322250184,
+GK_WK = np.array([0.022935322010529225, 0.063092092629978553, 0.104790010322250184,
                    0.140653259715525919, 0.169004726639267903, 0.190350578064785410,
                    0.204432940075298892, 0.209482141084727828])
-_GK_WG = np.array([0.0, 0.129484966168869693, 0.0, 0.279705391489276668, 0.0,
+GK_WG = np.array([0.0, 0.129484966168869693, 0.0, 0.279705391489276668, 0.0,
                    0.381830050505118945, 0.0, 0.417959183673469388])
 
 
 @_jit
 def _near_parallel(p0, p1, q0, q1, a2):
     """Nearly parallel segments: closed-form inner integral, adaptive outer quadrature."""
-    u, v = _sub(p1, p0), _sub(q1, q0)
+    u, v = sub3(p1, p0), sub3(q1, q0)
     l, m = _norm(u), _norm(v)
     a, b = _scale(u, 1.0 / l), _scale(v, 1.0 / m)
     # Start from panels split where B's end points project onto A: the kinks of width h.
     # (The cuts are ordered by hand: sorting a list costs numba seconds of compilation.)
-    t0, t1 = _dot(_sub(q0, p0), a), _dot(_sub(q1, p0), a)
+    t0, t1 = dot3(sub3(q0, p0), a), dot3(sub3(q1, p0), a)
     inside0, inside1 = 0.0 < t0 < l, 0.0 < t1 < l
     if inside0 and inside1 and t1 < t0:
         t0, t1 = t1, t0
@@ -269,14 +273,14 @@ def _near_parallel(p0, p1, q0, q1, a2):
     while stack:
         lo, hi = stack.pop()
         half, mid = 0.5 * (hi - lo), 0.5 * (hi + lo)
-        centre = _inner(mid, p0, a, q0, b, m, a2)
-        kronrod = _GK_WK[7] * centre
-        gauss = _GK_WG[7] * centre
+        centre = segment_inner(mid, p0, a, q0, b, m, a2)
+        kronrod = GK_WK[7] * centre
+        gauss = GK_WG[7] * centre
         for k in range(7):
-            f = (_inner(mid - half * _GK_X[k], p0, a, q0, b, m, a2)
-                 + _inner(mid + half * _GK_X[k], p0, a, q0, b, m, a2))
-            kronrod += _GK_WK[k] * f
-            gauss += _GK_WG[k] * f
+            f = (segment_inner(mid - half * GK_X[k], p0, a, q0, b, m, a2)
+                 + segment_inner(mid + half * GK_X[k], p0, a, q0, b, m, a2))
+            kronrod += GK_WK[k] * f
+            gauss += GK_WG[k] * f
         kronrod *= half
         gauss *= half
         scale = max(scale, abs(kronrod))
@@ -285,7 +289,7 @@ def _near_parallel(p0, p1, q0, q1, a2):
         else:
             stack.append((lo, mid))
             stack.append((mid, hi))
-    return _dot(a, b) * total
+    return dot3(a, b) * total
 
 
 @_jit
@@ -321,7 +325,7 @@ def neumann_self_sum(seg, radius):
     n = seg.shape[0]
     a2 = radius * radius
     for i in range(n):
-        total += self_segment(_norm(_sub(seg[i, 1], seg[i, 0])), radius)
+        total += self_segment(_norm(sub3(seg[i, 1], seg[i, 0])), radius)
         for j in range(i + 1, n):
             total += 2.0 * pair(seg[i, 0], seg[i, 1], seg[j, 0], seg[j, 1], a2)
     return total
