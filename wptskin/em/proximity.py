@@ -49,10 +49,10 @@ from __future__ import annotations
 import numpy as np
 
 from wptskin.em.skin import (
-    _radius_over_skin_depth,
     internal_impedance_per_length,
     internal_impedance_ratio,
     internal_inductance_ratio,
+    radius_over_skin_depth,
 )
 
 __all__ = ["proximity_loss_factor", "resistance_with_proximity_per_length"]
@@ -116,7 +116,7 @@ def proximity_loss_factor(radius, conductivity, relative_permeability, frequency
     >>> float(proximity_loss_factor(1e-3, 3.46e6, 1.0, 0.0))
     0.0
     """
-    x = _radius_over_skin_depth(radius, conductivity, relative_permeability, frequency)
+    x = radius_over_skin_depth(radius, conductivity, relative_permeability, frequency)
     impedance = internal_impedance_ratio(x)
     return (2 * np.pi / conductivity * x**4 * internal_inductance_ratio(x)
             / np.abs(2 * impedance + relative_permeability - 1) ** 2)

@@ -35,6 +35,7 @@ __all__ = [
     "internal_inductance_ratio",
     "internal_impedance_per_length",
     "internal_inductance_per_length",
+    "radius_over_skin_depth",
 ]
 
 #: Below this a / delta the power series is used, above it the Bessel functions. At the
@@ -198,8 +199,26 @@ def internal_inductance_ratio(radius_over_skin_depth):
     return np.where(small, series, bessel)[()]
 
 
-def _radius_over_skin_depth(radius, conductivity, relative_permeability, frequency):
-    """The ratio a / delta = a sqrt(pi f mu0 mu_r sigma) [1], finite at f = 0 unlike delta."""
+def radius_over_skin_depth(radius, conductivity, relative_permeability, frequency):
+    """The ratio x = a / delta of a wire's radius to its skin depth [1].
+
+    Parameters
+    ----------
+    radius : float or ndarray
+        Wire radius a [m].
+    conductivity : float or ndarray
+        Electrical conductivity sigma [S/m].
+    relative_permeability : float or ndarray
+        Relative permeability mu_r [1].
+    frequency : float or ndarray
+        Frequency f [Hz], >= 0. The inputs broadcast against each other.
+
+    Returns
+    -------
+    float or ndarray
+        x = a sqrt(pi f mu0 mu_r sigma) [1], the variable of the kernels here and in
+        :mod:`wptskin.em.proximity`; 0 at f = 0, where the skin depth is infinite.
+    """
     return radius * np.sqrt(np.pi * frequency * MU0 * relative_permeability * conductivity)
 
 
@@ -250,7 +269,7 @@ def internal_impedance_per_length(radius, conductivity, relative_permeability, f
     >>> round(float(z.real) * 3.46e6 * 3.141592653589793 * 1e-6, 3)  # R_ac / R_dc
     5.071
     """
-    x = _radius_over_skin_depth(radius, conductivity, relative_permeability, frequency)
+    x = radius_over_skin_depth(radius, conductivity, relative_permeability, frequency)
     return internal_impedance_ratio(x) / (conductivity * np.pi * radius**2)
 
 
@@ -285,5 +304,5 @@ def internal_inductance_per_length(radius, conductivity, relative_permeability, 
     >>> round(float(internal_inductance_per_length(1e-3, 5.8e7, 1.0, 0.0)) * 1e9, 6)  # [nH/m]
     50.0
     """
-    x = _radius_over_skin_depth(radius, conductivity, relative_permeability, frequency)
+    x = radius_over_skin_depth(radius, conductivity, relative_permeability, frequency)
     return MU0 * relative_permeability / (8 * np.pi) * internal_inductance_ratio(x)
