@@ -32,7 +32,7 @@ import numpy as np
 
 from wptskin import _validate
 from wptskin.errors import InputError
-from wptskin.geometry.filament import _is_rotation
+from wptskin.geometry.filament import is_rotation
 from wptskin.geometry.materials import STAINLESS_304, Conductor, conductor
 
 if TYPE_CHECKING:
@@ -150,7 +150,7 @@ class Body:
 
     def rotated(self, rotation: Rotation, center=(0.0, 0.0, 0.0)) -> Body:
         """Return a copy rotated by a scipy ``Rotation`` about ``center`` [m]."""
-        if not _is_rotation(rotation):
+        if not is_rotation(rotation):
             raise InputError(f"`rotation` must be a single scipy Rotation; got {rotation!r}.")
         c = _validate.vector3(center, "center")
         return dataclasses.replace(self, nodes=rotation.apply(self.nodes - c) + c)

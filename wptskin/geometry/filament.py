@@ -172,7 +172,7 @@ class Filament:
             from scipy.spatial.transform import Rotation
 
             rotation = Rotation.from_rotvec(_validate.unit_vector(axis, "axis") * float(theta))
-        elif not _is_rotation(rotation):
+        elif not is_rotation(rotation):
             raise InputError(f"`rotation` must be a single scipy Rotation; got {rotation!r}.")
         elif axis is not None or angle is not None:
             raise InputError("`rotation` and `axis`/`angle` must not be given together; "
@@ -203,8 +203,11 @@ class Filament:
                 f"closed={self.closed}, conductor={self.conductor.name!r})")
 
 
-def _is_rotation(rotation) -> bool:
-    """Whether ``rotation`` is one scipy ``Rotation`` (scipy loaded only when it may be)."""
+def is_rotation(rotation) -> bool:
+    """Whether ``rotation`` is one scipy ``Rotation`` (scipy loaded only when it may be).
+
+    Used by :meth:`Filament.rotated` and by the bodies of :mod:`wptskin.geometry.bodies`.
+    """
     import sys
 
     spatial = sys.modules.get("scipy.spatial.transform")
