@@ -80,8 +80,13 @@ def _sidelines(d: np.ndarray, total_length: float) -> tuple[np.ndarray, np.ndarr
     return base + (_previous(left) - left), base - (_previous(right) - right)
 
 
-def _arcs(d: np.ndarray, width: float, total_length: float) -> tuple[np.ndarray, np.ndarray]:
-    """L_i, theta_i (..., N) from d (..., 2N), eq. (d_to_Ltheta)."""
+def lengths_and_angles(d: np.ndarray, width: float,
+                       total_length: float) -> tuple[np.ndarray, np.ndarray]:
+    """L_i, theta_i (..., N) from d (..., 2N), eq. (d_to_Ltheta).
+
+    The kernel of :func:`arcs_from_displacements`, unchecked; the obstacle-aided sequences
+    (:mod:`wptskin.posture.obstacle`) use it too.
+    """
     n = d.shape[-1] // 2
     left, right = d[..., 0::2], d[..., 1::2]
     prev_left, prev_right = _previous(left), _previous(right)
@@ -308,7 +313,7 @@ def arcs_from_displacements(d, width, total_length) -> tuple[np.ndarray, np.ndar
         raise InputError(f"`d` must have d_2N-1 = d_2N (the fixed rear unit; it keeps the "
                          f"total length at {total_length:g} m); got d_2N-1 - d_2N = "
                          f"{worst:.6g} m.")
-    lengths, angles = _arcs(d, width, total_length)
+    lengths, angles = lengths_and_angles(d, width, total_length)
     _check_lengths(lengths, "d", " (L_i = L_all/N + (d_2i-3 - d_2i-2 - d_2i-1 + d_2i)/2)")
     _check_sidelines(lengths, angles, width)
     return lengths, angles

@@ -54,7 +54,7 @@ import numpy as np
 
 from wptskin import _validate
 from wptskin.errors import InputError
-from wptskin.posture.arc_model import _arcs, displacements_from_arcs
+from wptskin.posture.arc_model import displacements_from_arcs, lengths_and_angles
 from wptskin.posture.backbone import ArcChain
 
 __all__ = ["obstacle_velocities", "obstacle_sequence", "ObstacleSequence"]
@@ -257,7 +257,7 @@ def obstacle_sequence(initial_lengths, initial_angles, held, speed, duration, dt
     if reset_duration > 0:
         back = np.where(travelling, 0.0, (tau - travel_time) / reset_duration)
         d = d + back[:, None] * (d0 - (d0 + travel_time * rate))
-    lengths, angles = _arcs(d, width, total_length)
+    lengths, angles = lengths_and_angles(d, width, total_length)
     for arr in (times, lengths, angles, d, cycle, travelling):
         arr.setflags(write=False)
     resetting = ~travelling
