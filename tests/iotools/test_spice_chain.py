@@ -1,4 +1,5 @@
-"""Tests of wptskin.iotools.spice_chain: netlist text, validation and ngspice transients.
+"""Tests of wptskin.iotools.spice_chain and chain_simulation: netlist text, validation and
+ngspice transients.
 
 The netlist and validation tests need no simulator; the transient tests skip when ngspice is
 not installed. Each transient runs in well under a second (times in the report).
@@ -13,14 +14,9 @@ import numpy as np
 import pytest
 
 from wptskin.errors import InputError, WptskinWarning
+from wptskin.iotools.chain_simulation import ChainSimulation, simulate_chain
 from wptskin.iotools.ngspice import ngspice_available
-from wptskin.iotools.spice_chain import (
-    DEAD_TIME_FRACTION,
-    ChainCircuit,
-    ChainSimulation,
-    chain_netlist,
-    simulate_chain,
-)
+from wptskin.iotools.spice_chain import DEAD_TIME_FRACTION, ChainCircuit, chain_netlist
 
 needs_ngspice = pytest.mark.skipif(not ngspice_available(), reason="ngspice is not installed")
 

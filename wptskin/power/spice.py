@@ -7,7 +7,7 @@ resistances and series capacitors (the amplifier's output capacitor on the drive
 the TX closed by its capacitor, a full-bridge of the design's diodes (SPICE ``D`` model:
 I_s, n, R_s, C_j0, V_j, m) at every RX, and each regulator as the DC current sink it is
 (its input current at the analytic point). ngspice runs to periodic steady state and
-powers are averaged over whole periods (:func:`~wptskin.iotools.spice_chain.
+powers are averaged over whole periods (:func:`~wptskin.iotools.chain_simulation.
 simulate_chain`); :func:`compare_with_spice` puts every stage side by side.
 
 What the two models share and what they do not: both use the same L, M, R, C and diode
@@ -28,7 +28,8 @@ import numpy as np
 from wptskin.design import Design
 from wptskin.errors import InputError
 from wptskin.iotools.atomic import atomic_path
-from wptskin.iotools.spice_chain import ChainCircuit, chain_netlist, simulate_chain
+from wptskin.iotools.chain_simulation import simulate_chain
+from wptskin.iotools.spice_chain import ChainCircuit, chain_netlist
 from wptskin.link import Link
 from wptskin.power.budget import PowerBudget, chain_matrix, operating_point, output_capacitance
 
