@@ -113,9 +113,9 @@ def test_the_summary_is_the_named_measures(design, link):
                                                      rel=1e-12)
     assert summary.loop_joint_efficiency == pytest.approx(
         float(efficiency(link, "joint_loop")), rel=1e-12)
-    assert default_measure(design) == Measure("joint_loop")
+    assert default_measure(design) == Measure(name="joint_loop")
     assert default_measure(dataclasses.replace(design, drive_loop=None)) == Measure(
-        "joint_direct")
+        name="joint_direct")
 
 
 def test_the_tuning_matters_only_through_the_loop(design):
@@ -130,9 +130,9 @@ def test_the_tuning_matters_only_through_the_loop(design):
 
 def test_names_and_errors(link):
     assert set(MEASURES) == {"pair_direct", "pair_loop", "joint_direct", "joint_loop"}
-    assert Measure.parse("pair_loop / fixed") == Measure("pair_loop", "fixed")
-    assert Measure("joint_loop").via_loop and Measure("joint_loop").joint
-    assert "what a VNA on the two coils measures" in Measure("pair_direct").description
+    assert Measure.parse("pair_loop / fixed") == Measure(name="pair_loop", tuning="fixed")
+    assert Measure(name="joint_loop").via_loop and Measure(name="joint_loop").joint
+    assert "what a VNA on the two coils measures" in Measure(name="pair_direct").description
     with pytest.raises(InputError, match="`measure` must be one of pair_direct, pair_loop"):
         Measure.parse("pair")
     with pytest.raises(InputError, match="tuning of a measure must be one of matched, fixed"):

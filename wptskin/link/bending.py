@@ -37,7 +37,7 @@ __all__ = ["PostureResult", "posture_result", "fixed_tuning", "StudyRow", "bendi
            "bend_centre", "shape_chain", "sequence_wall", "PAPER_OBSTACLE_SPEED"]
 
 
-@dataclass(frozen=True, repr=False)
+@dataclass(frozen=True, repr=False, kw_only=True)
 class PostureResult(Display):
     """A design's link in one posture.
 
@@ -129,16 +129,19 @@ def posture_result(design: Design, backbone=None, placement: str | None = None,
     fixed_eta = None
     if fixed is not None and design.tuning is not None:
         fixed_design, loads = fixed
-        fixed_link = Link(fixed_design, link.coils, link.roles, link.external)
+        fixed_link = Link(design=fixed_design, coils=link.coils, roles=link.roles,
+                          external=link.external)
         used = drive_configuration(fixed_link, np.array([design.frequency]),
                               bool(link.indices("drive")))
         fixed_eta = float(used.efficiency(0, loads).efficiency)
-    return PostureResult(float(summary.parameters.inductance[0, 0]),
-                         summary.parameters.coupling[0, rx], np.asarray(pair),
-                         float(joint), fixed_eta, np.asarray(summary.pair_efficiency))
+    return PostureResult(tx_inductance=float(summary.parameters.inductance[0, 0]),
+                         coupling=summary.parameters.coupling[0, rx],
+                         max_efficiency=np.asarray(pair), joint_max_efficiency=float(joint),
+                         fixed_efficiency=fixed_eta,
+                         pair_direct_efficiency=np.asarray(summary.pair_efficiency))
 
 
-@dataclass(frozen=True, repr=False)
+@dataclass(frozen=True, repr=False, kw_only=True)
 class StudyRow(Display):
     """One posture of a study: its name and the result.
 
@@ -237,17 +240,18 @@ def bending_study(design: Design, radii, placement: str | None = None,
     else:
         sides = (None,)
     fixed = fixed_tuning(design) if design.tuning is not None else None
-    rows = [StudyRow("straight", posture_result(design, None, placement, side_offset,
-                                                fixed), "straight")]
+    rows = [StudyRow(name="straight", result=posture_result(design, None, placement,
+                                                           side_offset, fixed),
+                     shape="straight")]
     for radius in progress(radii, "bending", "radius"):
         for label, shape, arcs in (("C", c_shape, 1), ("S", s_shape, 2)):
             chain = shape(design.body_length, radius,
                           centre=bend_centre(design, arcs * np.pi * radius))
             for side in sides:
                 name = f"{label} r = {100 * radius:g} cm" + (f", {side}" if side else "")
-                rows.append(StudyRow(name, posture_result(
+                rows.append(StudyRow(name=name, result=posture_result(
                     design, chain, placement, side_offset, fixed, side=side or "convex"),
-                    label, float(radius), side))
+                    shape=label, radius=float(radius), side=side))
     return rows
 
 

@@ -20,7 +20,7 @@ from wptskin.link.model import Link
 __all__ = ["DriveConfiguration", "drive_configuration"]
 
 
-@dataclass(frozen=True, repr=False)
+@dataclass(frozen=True, repr=False, kw_only=True)
 class DriveConfiguration(Display):
     """Who is driven, who is loaded, and what terminates the rest, over frequencies.
 
@@ -78,9 +78,12 @@ def drive_configuration(link: Link, frequency, via_loop: bool, exact: bool = Fal
     if not via_loop:
         keep = [tx, *rx]
         z = link.impedance(frequency, exact=exact)[:, keep][:, :, keep]
-        return DriveConfiguration(False, frequency, z, 0, list(range(1, len(keep))), {})
+        return DriveConfiguration(via_loop=False, frequency=frequency, z=z, driven=0,
+                                  loaded=list(range(1, len(keep))),
+                                  termination_capacitance={})
     caps = link.capacitances(exact)
     c_tx = caps["series"][tx] + caps["parallel"][tx]
-    return DriveConfiguration(True, frequency, link.impedance(frequency, without=[tx],
-                                                          exact=exact),
-                          link.indices("drive")[0], rx, {tx: c_tx})
+    return DriveConfiguration(via_loop=True, frequency=frequency,
+                              z=link.impedance(frequency, without=[tx], exact=exact),
+                              driven=link.indices("drive")[0], loaded=rx,
+                              termination_capacitance={tx: c_tx})

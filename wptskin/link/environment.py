@@ -27,7 +27,7 @@ __all__ = ["MetalEffect", "metal_effects", "WidthPoint", "WidthStudy", "loop_for
            "width_study", "pipe_study", "ferrite_study"]
 
 
-@dataclass(frozen=True, repr=False)
+@dataclass(frozen=True, repr=False, kw_only=True)
 class MetalEffect(Display):
     """The link with one set of conducting objects present.
 
@@ -86,7 +86,8 @@ def metal_effects(design: Design) -> list[MetalEffect]:
     tuned = (caps["series"] + caps["parallel"]) > 0
     out = []
     for name, bodies in progress(cases, "metal", "case"):
-        link = Link(design, bare.coils, bare.roles, bare.external, tuple(bodies))
+        link = Link(design=design, coils=bare.coils, roles=bare.roles, external=bare.external,
+                    bodies=tuple(bodies))
         z = link.coil_impedance(f0)[0]
         omega = 2 * np.pi * design.frequency
         inductance = np.diag(z).imag / omega
@@ -97,12 +98,13 @@ def metal_effects(design: Design) -> list[MetalEffect]:
         used = drive_configuration(link, f0, via)
         fixed = float(used.efficiency(0, loads).efficiency)
         shift = np.where(tuned, design.frequency * (np.sqrt(l0 / inductance) - 1), 0.0)
-        out.append(MetalEffect(name, inductance, np.diag(z).real, coupling, shift,
-                               float(best), fixed))
+        out.append(MetalEffect(name=name, inductance=inductance, resistance=np.diag(z).real,
+                               coupling=coupling, resonance_shift=shift,
+                               max_efficiency=float(best), fixed_efficiency=fixed))
     return out
 
 
-@dataclass(frozen=True, repr=False)
+@dataclass(frozen=True, repr=False, kw_only=True)
 class WidthPoint(Display):
     """One TX width of :func:`width_study`.
 
@@ -127,7 +129,7 @@ class WidthPoint(Display):
     loop_coupling: float | None = None
 
 
-@dataclass(frozen=True, repr=False)
+@dataclass(frozen=True, repr=False, kw_only=True)
 class WidthStudy(Display):
     """The maximum efficiency against the TX width, in one named measure.
 
@@ -269,7 +271,8 @@ def width_study(design: Design, widths, metal=None, measure="pair_direct",
             try:
                 loop, rule = loop_for_width(design, width)
             except InputError:  # a TX too narrow for the loop's turns: no value
-                points.append(WidthPoint(float(width), float("nan"), float("nan")))
+                points.append(WidthPoint(width=float(width), efficiency=float("nan"),
+                                         efficiency_with_metal=float("nan")))
                 continue
             variant = dataclasses.replace(variant, drive_loop=loop)
             side = loop.winding.width
@@ -282,11 +285,14 @@ def width_study(design: Design, widths, metal=None, measure="pair_direct",
         without = _picked(efficiency(bare, measure, reference=bare), pick)
         with_ = float("nan")
         if chosen:
-            near = Link(variant, bare.coils, bare.roles, bare.external, tuple(variant.bodies()))
+            near = Link(design=variant, coils=bare.coils, roles=bare.roles,
+                        external=bare.external, bodies=tuple(variant.bodies()))
             with_ = _picked(efficiency(near, measure, reference=bare), pick)
-        points.append(WidthPoint(float(width), without, with_, side, k_loop))
-    return WidthStudy(measure, None if pick is None else units[pick], tuple(chosen), rule,
-                      tuple(points))
+        points.append(WidthPoint(width=float(width), efficiency=without,
+                                 efficiency_with_metal=with_, loop_side=side,
+                                 loop_coupling=k_loop))
+    return WidthStudy(measure=measure, unit=None if pick is None else units[pick],
+                      metal=tuple(chosen), loop_rule=rule, points=tuple(points))
 
 
 def pipe_study(design: Design, radii=(0.01, 0.015, 0.02, 0.03),
@@ -357,8 +363,8 @@ def ferrite_study(design: Design, height: float, metal: str = "stainless_304",
               for t, s, mu in ferrite]
     out = []
     for name, layers in cases:
-        link = Link(design, bare.coils, bare.roles, bare.external, (),
-                    None if layers is None else (layers, height))
+        link = Link(design=design, coils=bare.coils, roles=bare.roles, external=bare.external,
+                    bodies=(), halfspace=None if layers is None else (layers, height))
         summary = link_summary(design, link, band=False)
         out.append((name, float(summary.best_joint_efficiency)))
     return out

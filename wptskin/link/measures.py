@@ -72,7 +72,7 @@ TUNINGS = {
 }
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class Measure:
     """A measure of a link's efficiency: a name of :data:`MEASURES` and a tuning.
 
@@ -112,7 +112,7 @@ class Measure:
             raise InputError(f"`measure` must be a string such as 'pair_direct' or "
                              f"'joint_loop/fixed'; got {text!r}.")
         name, _, tuning = text.strip().partition("/")
-        return cls(name.strip(), tuning.strip() or "matched")
+        return cls(name=name.strip(), tuning=tuning.strip() or "matched")
 
     @property
     def joint(self) -> bool:
@@ -135,7 +135,7 @@ class Measure:
 
 def default_measure(design: Design) -> Measure:
     """How the design is driven: ``joint_loop`` with a drive loop, else ``joint_direct``."""
-    return Measure("joint_loop" if design.drive_loop is not None else "joint_direct")
+    return Measure(name="joint_loop" if design.drive_loop is not None else "joint_direct")
 
 
 def measure_capacitances(link: Link, tuning: str, reference: Link | None = None) -> dict:

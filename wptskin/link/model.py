@@ -36,7 +36,7 @@ from wptskin.units import format_quantity
 __all__ = ["Link", "SERIES_TOLERANCE"]
 
 
-@dataclass(frozen=True, eq=False)
+@dataclass(frozen=True, eq=False, kw_only=True)
 class Link:
     """The coils of a design, placed, with what the frequency does not change.
 
@@ -84,7 +84,8 @@ class Link:
             mat[i, i] = external_inductance(ci)
             for j in range(i + 1, n):
                 mat[i, j] = mat[j, i] = mutual_inductance(ci, placed[j])
-        link = cls(design, placed, design.roles, mat, tuple(bodies))
+        link = cls(design=design, coils=placed, roles=design.roles, external=mat,
+                   bodies=tuple(bodies))
         link._warn_unphysical_targets()
         return link
 

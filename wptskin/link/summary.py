@@ -29,7 +29,7 @@ __all__ = ["CoilParameters", "coil_parameters", "LinkSummary", "link_summary",
            "BAND_TOLERANCE", "BAND_POINTS", "design_band"]
 
 
-@dataclass(frozen=True, repr=False)
+@dataclass(frozen=True, repr=False, kw_only=True)
 class CoilParameters(Display):
     """Lumped parameters of the coils of a design at one frequency.
 
@@ -104,7 +104,7 @@ def coil_parameters(design: Design, frequency=None, link: Link | None = None
 
 
 
-@dataclass(frozen=True, repr=False)
+@dataclass(frozen=True, repr=False, kw_only=True)
 class LinkSummary(Display):
     """What the link of a design achieves at its frequency.
 
@@ -217,7 +217,7 @@ def link_summary(design: Design, link: Link | None = None, *,
     best = used.optimum()
     loop_pairs = loop_joint = None
     if used.via_loop:  # the capacitors of these coils without metal, as link.impedance
-        bare = Link(design, link.coils, link.roles, link.external)
+        bare = Link(design=design, coils=link.coils, roles=link.roles, external=link.external)
         loop_pairs = efficiency(link, "pair_loop/fixed", reference=bare)
         loop_joint = float(best.efficiency)
     load_eff = load_split = z_in = None
@@ -244,12 +244,16 @@ def link_summary(design: Design, link: Link | None = None, *,
         ideal = exact.optimum()
         rounded = used.efficiency(0, exact.optimal_loads())
         rounding = float(ideal.efficiency) - float(rounded.efficiency)
-    return LinkSummary(params, link.capacitances(),
-                       np.array([float(p.efficiency) for p in pairs]),
-                       np.array([complex(p.load) for p in pairs]),
-                       float(joint.efficiency), np.asarray(joint.loads, dtype=complex),
-                       np.asarray(joint.power_split, dtype=float), loop_pairs, loop_joint,
-                       load_eff, load_split, z_in, band, band_f, band_eta, rounding)
+    return LinkSummary(
+        parameters=params, capacitances=link.capacitances(),
+        pair_efficiency=np.array([float(p.efficiency) for p in pairs]),
+        pair_load=np.array([complex(p.load) for p in pairs]),
+        joint_efficiency=float(joint.efficiency),
+        joint_loads=np.asarray(joint.loads, dtype=complex),
+        joint_split=np.asarray(joint.power_split, dtype=float),
+        loop_pair_efficiency=loop_pairs, loop_joint_efficiency=loop_joint,
+        load_efficiency=load_eff, load_split=load_split, input_impedance=z_in, band=band,
+        band_frequency=band_f, band_efficiency=band_eta, rounding_cost=rounding)
 
 
 #: How far (absolute, in efficiency) the band check lets the efficiency fall below its

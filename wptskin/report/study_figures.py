@@ -9,9 +9,10 @@ Examples
 >>> from wptskin.link.environment import WidthPoint, WidthStudy
 >>> from wptskin.link.measures import Measure
 >>> from wptskin.report.marks import Mark
->>> study = WidthStudy(Measure("pair_direct"), "unit 1", ("motors",), None, tuple(
-...     WidthPoint(*row) for row in [(0.02, 0.72, 0.70), (0.04, 0.78, 0.77),
-...                                  (0.06, 0.71, 0.70)]))
+>>> study = WidthStudy(measure=Measure(name="pair_direct"), unit="unit 1", metal=("motors",),
+...                    loop_rule=None, points=tuple(
+...     WidthPoint(width=w, efficiency=e, efficiency_with_metal=m)
+...     for w, e, m in [(0.02, 0.72, 0.70), (0.04, 0.78, 0.77), (0.06, 0.71, 0.70)]))
 >>> ax = width_figure(study, marks=[Mark(0.74, "paper: 4 cm", x=0.04)]).axes[0]
 >>> [t.get_text() for t in ax.get_legend().get_texts()]
 ['without motors', 'with motors', 'paper: 4 cm']
