@@ -393,10 +393,10 @@ def test_bad_input():
         (dict(centres=pair(2.0)), r"`centres` must keep the wires apart"),  # touching
         (dict(centres=[[0, 0, 0]]), r"`centres` must have shape \(N, 2\)"),
         (dict(centres=np.zeros((0, 2)), currents=[]), r"`centres` must hold at least one"),
-        (dict(radii=-1e-3), r"`radii` must be positive m"),
+        (dict(radii=-1e-3), r"`radii` must be finite and positive \[m\]"),
         (dict(radii=[1e-3, 1e-3, 1e-3]), r"`radii` must be one value or one per wire \(2\)"),
-        (dict(conductivity=0.0), r"`conductivity` must be positive S/m"),
-        (dict(relative_permeability=0.0), r"`relative_permeability` must be positive"),
+        (dict(conductivity=0.0), r"`conductivity` must be finite and positive \[S/m\]"),
+        (dict(relative_permeability=0.0), r"`relative_permeability` must be finite and positive"),
         (dict(frequency=-1.0), r"`frequency` must be non-negative frequencies"),
         (dict(currents=[1]), r"`currents` must be 2 finite \(complex\) currents"),
         (dict(currents=[1, np.nan]), r"`currents` must be 2 finite"),
@@ -408,7 +408,7 @@ def test_bad_input():
             parallel_wire_losses(**{**ok, **change})
     with pytest.raises(InputError, match=r"`currents` must all be non-zero"):
         parallel_wire_resistance(pair(3.0), RADIUS, SIGMA, 1e6, [1, 0])
-    with pytest.raises(InputError, match=r"`radii` must be positive m"):
+    with pytest.raises(InputError, match=r"`radii` must be finite and positive \[m\]"):
         parallel_wire_resistance(pair(3.0), "-1 mm", SIGMA, 1e6)
     # "1 mm" with units is accepted like 1e-3
     assert parallel_wire_resistance(pair(3.0), "1 mm", SIGMA, "1 MHz")[0] == pytest.approx(

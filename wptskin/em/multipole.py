@@ -87,7 +87,6 @@ from wptskin import _validate
 from wptskin.constants import MU0
 from wptskin.em.skin import internal_impedance_per_length
 from wptskin.errors import InputError, WptskinWarning
-from wptskin.units import SI_UNITS, to_si
 
 __all__ = ["parallel_wire_losses", "parallel_wire_resistance", "multipole_order",
            "reflection_coefficients", "loss_forms", "MAX_ORDER", "ORDER_TOLERANCE"]
@@ -311,16 +310,12 @@ def _solve_forms(z, radius, relative_permeability, omega, ka, currents, fields, 
 
 # --- level 2: checked functions ---------------------------------------------------------
 
-def _per_wire(value, count: int, name: str, dimension: str, lowest: float = 0.0):
+def _per_wire(value, count: int, name: str, dimension: str):
     """A positive scalar or (N,) array of a per-wire property, as a float (N,) array."""
-    arr = np.asarray(to_si(value, dimension, name), dtype=float)
+    arr = np.asarray(_validate.positive_values(value, name, dimension), dtype=float)
     if arr.ndim > 1 or (arr.ndim == 1 and arr.size != count):
         raise InputError(f"`{name}` must be one value or one per wire ({count}); got shape "
                          f"{arr.shape}.")
-    if not np.all(np.isfinite(arr)) or np.any(arr <= lowest):
-        unit = SI_UNITS[dimension]
-        unit = "" if unit == "dimensionless" else f" {unit}"
-        raise InputError(f"`{name}` must be positive{unit}; got {arr.tolist()}{unit}.")
     return np.broadcast_to(arr, (count,)).copy()
 
 
