@@ -11,13 +11,14 @@ def tx(**kw):
     return Winding(**args)
 
 
-RX = Winding(0.04, 0.04, 4, 0.0006, 0.25e-3, "planar", COPPER)
+RX = Winding(length=0.04, width=0.04, turns=4, pitch=0.0006, wire_radius=0.25e-3,
+             winding="planar", conductor=COPPER)
 
 
 def design(**kw):
     args = {"name": "d", "frequency": 6.78e6, "body_length": 0.6, "tx": tx(), "rx": RX,
-            "units": [JointUnit("a", 0.2), JointUnit("b", 0.4)], "tx_rx_distance": 0.01,
-            **kw}
+            "units": [JointUnit(name="a", position=0.2), JointUnit(name="b", position=0.4)],
+            "tx_rx_distance": 0.01, **kw}
     return Design(**args)
 
 
@@ -39,9 +40,11 @@ def test_winding_checks_its_parameters_together():
     ({"body_length": -1.0}, "`body_length` must be a positive length"),
     ({"tx_rx_distance": 1.2e-3}, r"`tx_rx_distance` must exceed the sum of the TX and RX wire "
                                  r"radii \(0.00125 m\)"),
-    ({"units": [JointUnit("a", 0.01)]}, "`position` of unit 'a' must keep its RX on the body"),
-    ({"units": [JointUnit("a", 0.2), JointUnit("a", 0.4)]}, "`units` must have distinct names"),
-    ({"units": [JointUnit("a", 0.2), JointUnit("b", 0.21)]},
+    ({"units": [JointUnit(name="a", position=0.01)]},
+     "`position` of unit 'a' must keep its RX on the body"),
+    ({"units": [JointUnit(name="a", position=0.2), JointUnit(name="a", position=0.4)]},
+     "`units` must have distinct names"),
+    ({"units": [JointUnit(name="a", position=0.2), JointUnit(name="b", position=0.21)]},
      "`position` of unit 'b' must be at least one RX length"),
 ])
 def test_design_bad_input(kwargs, message):

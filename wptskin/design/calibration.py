@@ -176,7 +176,7 @@ def check_fit_parameters(parameters, measurement: bool = True) -> tuple[str, ...
     return params
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class FitRequest:
     """A measurement, or the design's measured L, that the design asks to be fitted to.
 

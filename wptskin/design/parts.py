@@ -25,7 +25,7 @@ METAL_KINDS = ("box", "plate", "pipe")
 COMPENSATIONS = ("series", "parallel", "none")
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class Winding:
     """The parameters of one rectangular winding, in SI units.
 
@@ -70,7 +70,7 @@ class Winding:
                                    self.conductor, self.lead_gap, name)
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class JointUnit:
     """A joint unit carrying one RX coil.
 
@@ -86,7 +86,7 @@ class JointUnit:
     position: float
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class Tuning:
     """The tuning capacitors of the TX and of every RX.
 
@@ -125,7 +125,7 @@ class Tuning:
         _validate.non_negative(self.tx_self_capacitance, "tx_self_capacitance", "capacitance")
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class PowerSpec:
     """The power chain around the link: supply, amplifier, rectifiers, loads.
 
@@ -186,7 +186,7 @@ class PowerSpec:
         _validate.positive(self.filter_capacitance, "filter_capacitance", "capacitance")
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class DriveLoop:
     """A loop wired to the amplifier that drives the TX as a resonator.
 
@@ -209,7 +209,7 @@ class DriveLoop:
         _validate.positive(self.distance, "distance")
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class Metal:
     """A conducting object near the coils, in straight-body coordinates.
 

@@ -32,7 +32,7 @@ PROXIMITY_MODELS = ("exact", "ferreira", "none")
 
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class Design:
     """A whole skin design.
 

@@ -32,7 +32,7 @@ STUDY_SETTINGS = {
 }
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class StudyOptions:
     """One study's table of a design file.
 
@@ -64,7 +64,7 @@ class StudyOptions:
         return default if value is None else value
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class CoilReference:
     """Measured values of one coil at the design frequency (each optional).
 
@@ -106,7 +106,7 @@ def _fraction(value, name: str) -> float | None:
     return value
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class Reference:
     """Values measured on the built design, shown beside the model's in its report.
 
@@ -159,7 +159,7 @@ class Reference:
                 _validate.positive(getattr(self, name), name, "power")
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class OptimiseSpec:
     """What a design file asks to optimise (checked and converted by wptskin.optimise).
 

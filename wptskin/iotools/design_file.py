@@ -304,9 +304,10 @@ def _build(v: dict, lines: KeyLines, path: str, sha256: str) -> Design:
     def winding(table: str, length_key: str, width_key: str) -> Winding:
         t = v[table]
         material = _located(lambda: conductor(t["conductor"], extra), (table, "conductor"))
-        return _located(lambda: Winding(t[length_key], t[width_key], t["turns"], t["pitch"],
-                                        t["wire_radius"], t["winding"], material,
-                                        t["corner_radius"], t["lead_gap"]), (table,))
+        return _located(lambda: Winding(
+            length=t[length_key], width=t[width_key], turns=t["turns"], pitch=t["pitch"],
+            wire_radius=t["wire_radius"], winding=t["winding"], conductor=material,
+            corner_radius=t["corner_radius"], lead_gap=t["lead_gap"]), (table,))
 
     tx = winding("tx", "length", "width")
     rx = winding("rx", "outer", "outer")
@@ -319,7 +320,7 @@ def _build(v: dict, lines: KeyLines, path: str, sha256: str) -> Design:
     distance = layout["distance"]
     if distance is None:
         distance = layout["gap"] + tx.wire_radius + rx.wire_radius
-    units = tuple(JointUnit(u["name"], u["position"]) for u in v["units"])
+    units = tuple(JointUnit(name=u["name"], position=u["position"]) for u in v["units"])
     d = v["design"]
     # Design's own checks name its fields; these are the keys they came from.
     keys = {"tx_rx_distance": ("layout", "gap" if layout["distance"] is None else "distance"),
@@ -330,9 +331,11 @@ def _build(v: dict, lines: KeyLines, path: str, sha256: str) -> Design:
     tuning = None
     if v["tuning"] is not None:
         t = v["tuning"]
-        tuning = _located(lambda: Tuning(t["tx"], t["rx"], t["frequency"], t["tx_capacitance"],
-                                         t["rx_capacitance"], t["tx_self_capacitance"],
-                                         t["e_series"]),
+        tuning = _located(lambda: Tuning(tx=t["tx"], rx=t["rx"], frequency=t["frequency"],
+                                         tx_capacitance=t["tx_capacitance"],
+                                         rx_capacitance=t["rx_capacitance"],
+                                         tx_self_capacitance=t["tx_self_capacitance"],
+                                         e_series=t["e_series"]),
                           ("tuning",))
     cal = v["calibration"] or {}
     calibration = {
@@ -342,9 +345,11 @@ def _build(v: dict, lines: KeyLines, path: str, sha256: str) -> Design:
     if cal.get("fit") is not None:
         req = cal["fit"]
         measurement = req["measurement"] and _relative(req["measurement"], path)
-        fit = _located(lambda: FitRequest(measurement, req["ports"] or (), req["parameters"],
-                                          req["capacitors"], req["band"] and tuple(req["band"]),
-                                          req["metal"]), ("calibration", "fit"))
+        fit = _located(lambda: FitRequest(measurement=measurement, ports=req["ports"] or (),
+                                          parameters=req["parameters"],
+                                          capacitors=req["capacitors"],
+                                          band=req["band"] and tuple(req["band"]),
+                                          metal=req["metal"]), ("calibration", "fit"))
     keys["fit.ports"] = ("calibration", "fit", "ports")
     keys["lateral_offset"] = ("layout", "lateral_offset")
     measured = tuple(_relative(f, path) for f in (v["measurements"] or {}).get("files") or ())
@@ -352,19 +357,24 @@ def _build(v: dict, lines: KeyLines, path: str, sha256: str) -> Design:
     drive = None
     if v["drive_loop"] is not None:
         loop = v["drive_loop"]
-        drive = _located(lambda: DriveLoop(winding("drive_loop", "outer", "outer"),
-                                           loop["position"], loop["distance"]),
+        drive = _located(lambda: DriveLoop(winding=winding("drive_loop", "outer", "outer"),
+                                           position=loop["position"],
+                                           distance=loop["distance"]),
                          ("drive_loop",))
     keys["load_resistance"] = ("load", "resistance")
     keys["tuning.tx"] = ("tuning", "tx") if v["tuning"] is not None else ("drive_loop",)
     metal = tuple(_located(lambda m=m: _metal(m, extra), ("metal", i))
                   for i, m in enumerate(v["metal"] or []))
     keys["band"] = ("design", "band")
-    return _located(lambda: Design(d["name"], d["frequency"], v["body"]["length"], tx, rx,
-                                   units, distance, d["description"], tuning, load,
-                                   calibration, drive, metal, path, sha256, fit,
-                                   build_power(v["power"], v["parts"], len(units)),
-                                   measured, _optimise(v["optimise"]),
+    return _located(lambda: Design(name=d["name"], frequency=d["frequency"],
+                                   body_length=v["body"]["length"], tx=tx, rx=rx,
+                                   units=units, tx_rx_distance=distance,
+                                   description=d["description"], tuning=tuning,
+                                   load_resistance=load, calibration=calibration,
+                                   drive_loop=drive, metal=metal, source=path, sha256=sha256,
+                                   fit=fit,
+                                   power=build_power(v["power"], v["parts"], len(units)),
+                                   measurements=measured, optimise=_optimise(v["optimise"]),
                                    studies=_studies(v["studies"]),
                                    reference=_reference(v["reference"]),
                                    band=d["band"] and tuple(d["band"]),
@@ -392,7 +402,8 @@ def _studies(table: dict | None) -> dict:
                                     f"{list(value) if isinstance(value, tuple) else value}.",
                                     ("studies", name, key))
         out[name] = _located(lambda t=t, settings=settings: StudyOptions(
-            t["enabled"], t.get("values") and tuple(t["values"]), settings),
+            enabled=t["enabled"], values=t.get("values") and tuple(t["values"]),
+            settings=settings),
             ("studies", name))
     return out
 
@@ -404,7 +415,7 @@ def _reference(t: dict | None) -> Reference | None:
     coils = {side: _located(lambda c=t[side]: CoilReference(**c), ("reference", side))
              for side in ("tx", "rx") if t[side] is not None}
     return _located(lambda: Reference(
-        t["source"], **coils, efficiency=t["efficiency"],
+        source=t["source"], **coils, efficiency=t["efficiency"],
         efficiency_distance=t["efficiency_distance"], measure=t["measure"],
         bending_minimum=t["bending_minimum"], object_drops=t["object_drops"] or {},
         input_power=t["input_power"], delivered_power=t["delivered_power"]),
@@ -419,12 +430,13 @@ def _optimise(table: dict | None) -> OptimiseSpec | None:
         if table[key] < (0 if key == "seed" else 1):
             raise s.SchemaError(f"`optimise.{key}` must be a positive whole number; got "
                                 f"{table[key]}.", ("optimise", key))
-    return OptimiseSpec(table["objective"], {k: tuple(v) for k, v in
-                                             table["parameters"].items()},
-                        dict(table["constraints"] or {}), table["method"], table["seed"],
-                        table["maxiter"], table["popsize"],
-                        None if table["pareto"] is None else tuple(table["pareto"]),
-                        table["samples"], table["measure"])
+    return OptimiseSpec(objective=table["objective"],
+                        parameters={k: tuple(v) for k, v in table["parameters"].items()},
+                        constraints=dict(table["constraints"] or {}),
+                        method=table["method"], seed=table["seed"],
+                        maxiter=table["maxiter"], popsize=table["popsize"],
+                        pareto=None if table["pareto"] is None else tuple(table["pareto"]),
+                        samples=table["samples"], measure=table["measure"])
 
 
 def _relative(name: str, path: str) -> str:
@@ -441,9 +453,9 @@ def _metal(m: dict, extra: dict) -> Metal:
     missing = [k for k in dict.fromkeys(needs) if m[k] is None]
     if missing:
         raise InputError(f"`{missing[0]}` must be given for a {m['kind']}; got none.")
-    return Metal(m["name"], m["kind"], conductor(m["conductor"], extra),
-                 tuple(m[k] for k in needs), m["position"], m["height"], m["under_units"],
-                 m["gap"], m["cells"])
+    return Metal(name=m["name"], kind=m["kind"], conductor=conductor(m["conductor"], extra),
+                 size=tuple(m[k] for k in needs), position=m["position"], height=m["height"],
+                 under_units=m["under_units"], gap=m["gap"], cells=m["cells"])
 
 
 _NAMED = re.compile(r"^`([A-Za-z_.]+)`( of unit '[^']*')?")

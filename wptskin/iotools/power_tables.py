@@ -152,11 +152,14 @@ def build_power(power: dict | None, parts: dict | None, n_units: int) -> PowerSp
         return record
 
     try:
-        return PowerSpec(power["supply_voltage"], part("amplifier", "amplifier"),
-                         part("diode", "diode"), part("regulator", "regulator"), spec_loads,
-                         part("battery_manager", "battery_manager"), part("battery", "battery"),
-                         power["initial_charge"], power["filter_capacitance"],
-                         power["output_capacitance"])
+        return PowerSpec(supply_voltage=power["supply_voltage"],
+                         amplifier=part("amplifier", "amplifier"),
+                         diode=part("diode", "diode"), regulator=part("regulator", "regulator"),
+                         loads=spec_loads, manager=part("battery_manager", "battery_manager"),
+                         battery=part("battery", "battery"),
+                         initial_charge=power["initial_charge"],
+                         filter_capacitance=power["filter_capacitance"],
+                         output_capacitance=power["output_capacitance"])
     except InputError as err:
         if isinstance(err, s.SchemaError):
             raise
