@@ -19,15 +19,10 @@ import pytest
 
 from wptskin.errors import WptskinWarning
 from wptskin.iotools import read_touchstone
-from wptskin.measure.extract import (
-    EFFECTIVE_INDUCTANCE,
-    at_frequency,
-    inductance_note,
-    one_port,
-    series_resonance,
-    two_port,
-    zero_crossings,
-)
+from wptskin.measure.extract import at_frequency, one_port, two_port
+from wptskin.measure.impedance_data import zero_crossings
+from wptskin.measure.resonance import inductance_note, series_resonance
+from wptskin.measure.results import EFFECTIVE_INDUCTANCE
 
 # Two coils tuned far from 6.78 MHz, one below it and one above: the detection must
 # search the whole measured band (1-15 MHz), not only the design frequency's.

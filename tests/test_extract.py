@@ -18,16 +18,10 @@ import skrf
 from wptskin.circuit import max_efficiency_z
 from wptskin.errors import InputError, WptskinWarning
 from wptskin.iotools import read_touchstone
-from wptskin.measure.extract import (
-    OnePortResult,
-    TwoPortResult,
-    at_frequency,
-    one_port,
-    series_resonance,
-    series_resonance_fit,
-    two_port,
-    zero_crossings,
-)
+from wptskin.measure.extract import at_frequency, one_port, two_port
+from wptskin.measure.impedance_data import zero_crossings
+from wptskin.measure.resonance import series_resonance, series_resonance_fit
+from wptskin.measure.results import OnePortResult, TwoPortResult
 
 L1, L2, K, R1, R2 = 2.5e-6, 2.1e-6, 0.073, 1.5, 0.7
 M = K * math.sqrt(L1 * L2)
@@ -309,11 +303,12 @@ def _one_port_net():
     (lambda: one_port(_one_port_net(), port=True), r"`port` must be a port index"),
     (lambda: one_port("coil.s1p"), r"`data` must be a Measurement or an skrf.Network"),
     (lambda: one_port(SimpleNamespace(f=FREQ, z=np.ones((3, 1, 1)))),
-     r"`data` must have z of shape \(F, N, N\)"),
+     r"`data.z` must have shape \(F, N, N\) with F = 81, one matrix per frequency; got "
+     r"shape \(3, 1, 1\)"),
     (lambda: one_port(SimpleNamespace(f=FREQ[::-1], z=np.ones((81, 1, 1)))),
      r"`data.f` must be strictly increasing"),
     (lambda: one_port(SimpleNamespace(f=FREQ, z=np.full((81, 1, 1), np.inf))),
-     r"`data` must have finite Z"),
+     r"`data.z` must be finite"),
     (lambda: series_resonance_fit(_one_port_net(), window=(6e6, 6.01e6)),
      r"`window` must contain at least 2 frequency points; got 1"),
     (lambda: series_resonance_fit(_one_port_net(), window=(7e6, 6e6)),

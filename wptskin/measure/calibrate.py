@@ -57,8 +57,8 @@ from wptskin._display import Display
 from wptskin.design import FIT_PARAMETERS, Calibration, Design, check_fit_parameters
 from wptskin.errors import InputError
 from wptskin.link import Link
-from wptskin.measure.extract import network_arrays
 from wptskin.measure.geometry_fit import TargetFit, fit_targets, pitch_bounds, with_geometry
+from wptskin.measure.impedance_data import network_arrays
 from wptskin.measure.ports import port_impedance, port_indices
 from wptskin.units import format_quantity
 

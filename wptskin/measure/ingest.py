@@ -28,6 +28,7 @@ from wptskin.errors import InputError, WptskinWarning
 from wptskin.iotools import read_touchstone
 from wptskin.iotools.sidecar import Sidecar, read_sidecar, sidecar_path
 from wptskin.measure import extract
+from wptskin.measure.results import TwoPortResult
 
 __all__ = ["IngestedFile", "ingest", "capacitor_settings", "summary_rows", "spectrum_rows",
            "experiment_groups", "SUMMARY_COLUMNS", "SPECTRUM_COLUMNS"]
@@ -87,7 +88,7 @@ def ingest(paths, frequency=extract.DESIGN_FREQUENCY, window: int = 11,
     Notes
     -----
     ``"auto"`` fits a series capacitor out of L and Q at each port where
-    :func:`wptskin.measure.extract.series_resonance` finds a series resonance anywhere in the
+    :func:`wptskin.measure.resonance.series_resonance` finds a series resonance anywhere in the
     measured band (Im Z rising through zero, a series R-L-C describing the port around
     it), unless the sidecar says ``capacitors = false`` or names the port "drive"; other
     ports keep the effective L = Im Z / omega. ``"fit"`` fits around the port's series
@@ -241,7 +242,7 @@ def summary_rows(files) -> list[dict]:
     and NaN for numbers; the columns are :data:`SUMMARY_COLUMNS`. Ports with a series
     resonance have their series capacitance fitted out of L and Q (see :func:`ingest`):
     ``c1``, ``c2`` are the capacitances taken out [F] (NaN: none) and ``l1_note``,
-    ``l2_note`` say what L1, L2 are (:func:`wptskin.measure.extract.inductance_note`).
+    ``l2_note`` say what L1, L2 are (:func:`wptskin.measure.resonance.inductance_note`).
 
     With a port on the drive loop, both ports see the TX resonator (its reflected
     impedance is in Z11 and Z22): L, C, Q and k of either side are not coil values and
@@ -251,7 +252,7 @@ def summary_rows(files) -> list[dict]:
     for item in files:
         c = item.sidecar.conditions
         res, pt = item.result, item.point
-        two = isinstance(res, extract.TwoPortResult)
+        two = isinstance(res, TwoPortResult)
         values = {} if pt is None else pt.values
         errors = {} if pt is None else pt.errors
         get, err = values.get, errors.get
@@ -301,7 +302,7 @@ def spectrum_rows(files) -> list[dict]:
     rows = []
     for item in files:
         res = item.result
-        if isinstance(res, extract.TwoPortResult):
+        if isinstance(res, TwoPortResult):
             for i, f in enumerate(res.frequency):
                 rows.append({"file": item.path, "frequency": float(f),
                              "r1": float(res.z11[i].real), "x1": float(res.z11[i].imag),
