@@ -156,7 +156,7 @@ def test_cli_study_runs_one_section(tmp_path, capsys):
 
 def test_cli_study_names_are_the_report_sections():
     from wptskin.cli import _parser
-    from wptskin.report.build import SECTIONS
+    from wptskin.report.sections import SECTIONS
 
     commands = next(a for a in _parser()._actions if getattr(a, "choices", None)
                     and "study" in a.choices)
