@@ -36,6 +36,7 @@ W = 2 * np.pi * F
 
 
 def _pair(caps=(C1, C2)):
+    """Z (F, 2, 2) [ohm] of the two coils, each with its series capacitor (None: none)."""
     z = np.empty((F.size, 2, 2), dtype=complex)
     z[:, 0, 0] = R1 + 1j * W * L1
     z[:, 1, 1] = R2 + 1j * W * L2
@@ -43,7 +44,7 @@ def _pair(caps=(C1, C2)):
     for i, c in enumerate(caps):
         if c is not None:
             z[:, i, i] += 1 / (1j * W * c)
-    return SimpleNamespace(f=F, z=z)
+    return z
 
 
 def _one(z):
@@ -61,7 +62,7 @@ def real(root):
 
 @pytest.mark.parametrize("setting", ["auto", "fit", ("fit", "auto")])
 def test_both_capacitors_recovered_far_from_the_design_frequency(setting):
-    res = two_port(_pair(), capacitance=setting)
+    res = two_port(F, _pair(), capacitance=setting)
     assert res.capacitance == pytest.approx((C1, C2), rel=1e-9, abs=0)
     assert [f.resonance for f in res.capacitance_fit] == pytest.approx([F1, F2], rel=1e-9)
     np.testing.assert_allclose(res.l1, L1, rtol=1e-9)
@@ -75,7 +76,7 @@ def test_both_capacitors_recovered_far_from_the_design_frequency(setting):
 
 
 def test_one_side_only():
-    res = two_port(_pair((None, C2)), capacitance="auto")
+    res = two_port(F, _pair((None, C2)), capacitance="auto")
     assert res.capacitance[0] is None and res.capacitance_fit[0] is None
     assert res.capacitance[1] == pytest.approx(C2, rel=1e-9, abs=0)
     # port 1 is left as measured: Im Z11 / omega, which here is the coil's L exactly
@@ -85,16 +86,16 @@ def test_one_side_only():
     assert res.inductance_notes[0] == EFFECTIVE_INDUCTANCE
     assert res.inductance_notes[1].startswith("coil L, series C of")
     # the same with port 1 named "none", and with port 2's value given (exact: no fit)
-    same = two_port(_pair((None, C2)), capacitance=("none", "fit"))
+    same = two_port(F, _pair((None, C2)), capacitance=("none", "fit"))
     assert same.capacitance == res.capacitance
-    given = two_port(_pair((None, C2)), capacitance=(None, f"{C2 * 1e12!r} pF"))
+    given = two_port(F, _pair((None, C2)), capacitance=(None, f"{C2 * 1e12!r} pF"))
     assert given.capacitance[1] == pytest.approx(C2, rel=1e-15, abs=0)
     np.testing.assert_allclose(given.l2, L2, rtol=1e-12)
     assert given.capacitance_fit == (None, None)
     assert given.inductance_notes[1] == inductance_note(C2, fitted=False)
     assert "(given)" in given.inductance_notes[1]
     # without taking C2 out, L2 is the effective one, negative below F2
-    raw = two_port(_pair((None, C2)))
+    raw = two_port(F, _pair((None, C2)))
     assert raw.inductance_notes == (EFFECTIVE_INDUCTANCE,) * 2
     assert raw.l2[0] < 0 < raw.l2[-1]
 
@@ -102,12 +103,12 @@ def test_one_side_only():
 def test_efficiency_does_not_depend_on_the_series_capacitors():
     # chi = |Z21|^2 / (R11 R22 - R21^2) has no X11, X22 in it: a series capacitor moves
     # only the optimal load's reactance, never the maximum efficiency
-    bare = two_port(_pair((None, None)))
+    bare = two_port(F, _pair((None, None)))
     chi = (W * M)**2 / (R1 * R2)
     np.testing.assert_allclose(bare.efficiency, chi / (1 + np.sqrt(1 + chi))**2, rtol=1e-12)
     tuned = _pair()
     for setting in (None, "auto", ("auto", "none"), (C1, "fit"), ("1 nF", "1 nF")):
-        res = two_port(tuned, capacitance=setting)
+        res = two_port(F, tuned, capacitance=setting)
         np.testing.assert_allclose(res.efficiency, bare.efficiency, rtol=1e-12)
         np.testing.assert_allclose(res.load.real, bare.load.real, rtol=1e-12)
         np.testing.assert_allclose(res.load.imag, bare.load.imag + 1 / (W * C2),
@@ -172,7 +173,7 @@ def test_one_port_takes_a_series_capacitor_out():
 
 
 def test_the_design_point_says_what_each_l_is():
-    res = two_port(_pair((None, C2)), capacitance="auto")
+    res = two_port(F, _pair((None, C2)), capacitance="auto")
     point = at_frequency(res, 6.78e6)
     assert point.inductance_notes == res.inductance_notes
     assert point.capacitance == res.capacitance
@@ -194,7 +195,7 @@ def test_inductance_note_units():
 
 
 def test_real_port_1_has_no_series_resonance_but_a_self_resonance(real):
-    res = two_port(real, capacitance="auto")
+    res = two_port(real.frequency, real.network.z, capacitance="auto")
     x11 = res.z11.imag
     # Im Z11 > 0 from 1 to 15 MHz: no series capacitor resonates port 1 in the band
     assert (x11 > 0).all() and zero_crossings(res.frequency, x11, "rising").size == 0
@@ -222,8 +223,8 @@ def test_real_port_1_forced_fit_is_the_948_pf_and_is_flagged(real):
     # the note calls L1 a fit parameter
     with pytest.warns(WptskinWarning, match=r"port 1: .* resonates at 2\.5\d+e\+06 Hz, "
                       r"where the measured Im Z is \+50"):
-        both = two_port(real, capacitance="fit", fit_near=6.78e6)
-    one = two_port(real, capacitance=(None, "auto"))
+        both = two_port(real.frequency, real.network.z, capacitance="fit", fit_near=6.78e6)
+    one = two_port(real.frequency, real.network.z, capacitance=(None, "auto"))
     assert both.capacitance[0] == pytest.approx(948e-12, rel=5e-3)
     assert both.capacitance[1] == one.capacitance[1]
     assert both.inductance_notes[0].startswith("L with a series C of 945.8 pF forced out")
@@ -236,7 +237,8 @@ def test_real_port_1_forced_fit_is_the_948_pf_and_is_flagged(real):
     np.testing.assert_allclose(both.q1, one.q1 * both.l1 / one.l1, rtol=1e-12)
     # the efficiency does not move at all (the same numbers, NaN where masked)
     np.testing.assert_array_equal(both.efficiency, one.efficiency)
-    np.testing.assert_array_equal(two_port(real).efficiency, one.efficiency)
+    np.testing.assert_array_equal(two_port(real.frequency, real.network.z).efficiency,
+                                  one.efficiency)
     p_both, p_one = at_frequency(both, 6.78e6), at_frequency(one, 6.78e6)
     assert p_both["efficiency"] == p_one["efficiency"] == pytest.approx(0.4300, abs=5e-4)
     assert p_both["l1"] == pytest.approx(4.216e-6, rel=1e-3)
@@ -253,4 +255,4 @@ def test_real_port_1_fit_without_fit_near_is_an_error(real):
         with pytest.raises(InputError, match=r"`capacitance\[0\]` must be 'fit' only at a "
                            r"port with a series resonance .* got port 1, which has none in "
                            r"1e\+06-1\.5e\+07 Hz"):
-            two_port(real, capacitance=("fit", "auto"))
+            two_port(real.frequency, real.network.z, capacitance=("fit", "auto"))

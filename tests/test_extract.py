@@ -34,6 +34,12 @@ def _net(freq, z) -> skrf.Network:
     return skrf.Network.from_z(np.asarray(z), frequency=skrf.Frequency.from_f(freq, unit="Hz"))
 
 
+def _arrays(freq, z) -> tuple[np.ndarray, np.ndarray]:
+    """The frequency and Z of :func:`_net`, for two_port (after skrf's round trip)."""
+    net = _net(freq, z)
+    return net.f, net.z
+
+
 def _rlc(freq, r=0.5, ell=1e-6, c=550e-12):
     w = 2 * np.pi * np.asarray(freq)
     return r + 1j * (w * ell - 1 / (w * c))
@@ -124,7 +130,7 @@ def test_series_resonance_fit_with_noise(window):
 
 
 def test_two_port_recovers_m_k_q_exactly():
-    res = two_port(_net(FREQ, _pair(FREQ)))
+    res = two_port(*_arrays(FREQ, _pair(FREQ)))
     assert isinstance(res, TwoPortResult)
     w = 2 * np.pi * FREQ
     for got, want in [(res.l1, L1), (res.l2, L2), (res.mutual, M), (res.coupling, K),
@@ -140,27 +146,27 @@ def test_two_port_recovers_m_k_q_exactly():
 
 def test_two_port_with_series_capacitors_deembedded_and_fitted():
     z = _pair(FREQ, caps=(C1, C2))
-    res = two_port(_net(FREQ, z), capacitance=(C1, C2))
+    res = two_port(*_arrays(FREQ, z), capacitance=(C1, C2))
     np.testing.assert_allclose(res.l1, L1, rtol=1e-12)
     np.testing.assert_allclose(res.coupling, K, rtol=1e-12)
     assert res.resonance1 == pytest.approx(F0, rel=1e-12)
     assert res.resonance2 == pytest.approx(F0, rel=1e-12)
-    fitted = two_port(_net(FREQ, z), capacitance=("fit", "fit"))
+    fitted = two_port(*_arrays(FREQ, z), capacitance=("fit", "fit"))
     assert fitted.capacitance == pytest.approx((C1, C2), rel=1e-10)  # lstsq rounding
     np.testing.assert_allclose(fitted.coupling, K, rtol=1e-9)
-    raw = two_port(_net(FREQ, _pair(FREQ, caps=(None, C2))))
+    raw = two_port(*_arrays(FREQ, _pair(FREQ, caps=(None, C2))))
     # without de-embedding L2 changes sign at resonance, and k is undefined below it
     assert raw.l2[0] < 0 < raw.l2[-1] and np.isnan(raw.coupling[0])
     assert raw.coupling[-1] > K
     # capacitors change neither chi nor the efficiency; the load absorbs the reactance
-    np.testing.assert_allclose(raw.efficiency, two_port(_net(FREQ, _pair(FREQ))).efficiency,
-                               rtol=1e-12)
+    np.testing.assert_allclose(raw.efficiency,
+                               two_port(*_arrays(FREQ, _pair(FREQ))).efficiency, rtol=1e-12)
 
 
 def test_two_port_reports_and_averages_asymmetry():
     z = _pair(FREQ, r21=0.05)
     z[:, 0, 1] *= 1.01
-    res = two_port(_net(FREQ, z))
+    res = two_port(*_arrays(FREQ, z))
     np.testing.assert_allclose(res.asymmetry, 0.01 / 1.01, rtol=1e-12)
     np.testing.assert_allclose(res.z21, (z[:, 0, 1] + z[:, 1, 0]) / 2, rtol=1e-15)
     sym = z.copy()
@@ -176,7 +182,7 @@ def test_two_port_masks_non_passive_points_without_numbers():
     z[20, 1, 1] = -0.1 + 1j * z[20, 1, 1].imag  # R22 < 0
     z[30, 0, 1] += 2j  # symmetrised matrix passive, measured one not: its Hermitian
     z[30, 1, 0] -= 2j  # part has off-diagonal 2j and R11 R22 - 4 < 0
-    res = two_port(_net(FREQ, z))  # no warning: masked points never reach the formula
+    res = two_port(*_arrays(FREQ, z))  # no warning: masked points never reach the formula
     assert res.chi_undefined.nonzero()[0].tolist() == [10, 20]
     assert res.not_passive.nonzero()[0].tolist() == [10, 20, 30]
     assert res.masked_frequency.tolist() == FREQ[[10, 20, 30]].tolist()
@@ -192,7 +198,7 @@ def test_max_efficiency_equals_skrf_max_gain_synthetic(r21, caps):
     # both are the simultaneous-conjugate-match gain of a passive reciprocal two-port;
     # rtol 1e-9 allows for skrf's conversion of Z to S and back through 50 ohm
     net = _net(FREQ, _pair(FREQ, r21, caps))
-    res = two_port(net)
+    res = two_port(net.f, net.z)
     np.testing.assert_allclose(res.efficiency, net.max_gain, rtol=1e-9)
 
 
@@ -201,12 +207,12 @@ def test_max_efficiency_equals_skrf_max_gain_synthetic(r21, caps):
 
 def test_at_frequency_exact_and_smooth():
     z = _pair(FREQ, r21=0.05, caps=(None, C2))
-    res = two_port(_net(FREQ, z), capacitance=(None, C2))
+    res = two_port(*_arrays(FREQ, z), capacitance=(None, C2))
     est = at_frequency(res, F0 + 1e4)  # between grid points
     assert est["l1"] == pytest.approx(L1, rel=1e-12)
     assert est["coupling"] == pytest.approx(K, rel=1e-12)
     assert est.errors["l1"] < 1e-12 * L1
-    direct = two_port(_net([F0 + 1e4], _pair([F0 + 1e4], 0.05, (None, C2))))
+    direct = two_port(*_arrays([F0 + 1e4], _pair([F0 + 1e4], 0.05, (None, C2))))
     # the efficiency is smooth on the 50 kHz grid: a quadratic over 11 points is exact to
     # ~1e-7 and the fit's own error says so
     assert est["efficiency"] == pytest.approx(direct.efficiency[0], rel=1e-6)
@@ -220,11 +226,11 @@ def test_at_frequency_leaves_out_masked_points_and_gives_nan_when_mostly_masked(
     z = _pair(FREQ)
     i = int(np.argmin(abs(FREQ - F0)))
     z[i, 1, 1] = -0.1 + 1j * z[i, 1, 1].imag
-    res = two_port(_net(FREQ, z))
+    res = two_port(*_arrays(FREQ, z))
     est = at_frequency(res, F0)
     assert est.n_points["efficiency"] == 10 and np.isfinite(est["efficiency"])
     z[i - 5:i + 6, 1, 1] = -0.1 + 1j * z[i - 5:i + 6, 1, 1].imag
-    est = at_frequency(two_port(_net(FREQ, z)), F0)
+    est = at_frequency(two_port(*_arrays(FREQ, z)), F0)
     assert math.isnan(est["efficiency"]) and np.isnan(est["load"])
 
 
@@ -233,7 +239,7 @@ def test_at_frequency_leaves_out_masked_points_and_gives_nan_when_mostly_masked(
 
 def test_real_sample_at_6_782_mhz_matches_manifest(sample):
     # MANIFEST.md: Z11 = 2.27+154.9j, Z22 = 1.58-0.32j, Z21 = -0.022-4.37j ohm at 6.782 MHz
-    res = two_port(sample)
+    res = two_port(sample.frequency, sample.network.z)
     est = at_frequency(res, 6.782e6)
     for name, want in [("z11", 2.27 + 154.9j), ("z22", 1.58 - 0.32j),
                        ("z21_measured", -0.022 - 4.37j)]:
@@ -249,7 +255,8 @@ def test_real_sample_at_6_782_mhz_matches_manifest(sample):
     # the manifest's 76 points with K < 1 are exactly the masked ones
     assert res.masked.sum() == 76 and (res.stability[res.masked] <= 1).all()
     # with the RX series capacitor fitted out, the coil's own L2, k and Q2
-    fitted = at_frequency(two_port(sample, capacitance=(None, "fit")), 6.782e6)
+    fitted = at_frequency(two_port(sample.frequency, sample.network.z,
+                                   capacitance=(None, "fit")), 6.782e6)
     assert fitted["l1"] == pytest.approx(3.634e-6, rel=1e-3)
     assert fitted["l2"] == pytest.approx(6.01e-6, rel=1e-2)
     assert abs(fitted["coupling"]) == pytest.approx(0.0218, rel=1e-2)
@@ -261,7 +268,7 @@ def test_real_sample_efficiency_equals_skrf_max_gain(sample):
     # where K > 1 and the network is passive (925 of 1001 points). skrf uses Z12 and Z21
     # as measured, wptskin their average; the relative difference of the two is found to
     # stay below 1.05 times the relative asymmetry abs(Z12 - Z21) / max (median 1 %)
-    res = two_port(sample)
+    res = two_port(sample.frequency, sample.network.z)
     ok = ~res.masked
     gain = sample.network.max_gain
     assert ok.sum() == 925
@@ -298,7 +305,16 @@ def _one_port_net():
 
 
 @pytest.mark.parametrize("call, match", [
-    (lambda: two_port(_one_port_net()), r"`data` must be a two-port network; got 1 port"),
+    (lambda: two_port(*_arrays(FREQ, _rlc(FREQ).reshape(-1, 1, 1))),
+     r"`z` must have shape \(F, 2, 2\) with F = 81, one matrix per frequency; got shape "
+     r"\(81, 1, 1\)"),
+    (lambda: two_port(FREQ[:80], _pair(FREQ)), r"`z` must have shape \(F, 2, 2\) with F = 80"),
+    (lambda: two_port(FREQ[::-1], _pair(FREQ)), r"`frequency` must be strictly increasing"),
+    (lambda: two_port(FREQ.reshape(1, -1), _pair(FREQ)),
+     r"`frequency` must have shape \(F,\); got shape \(1, 81\)"),
+    (lambda: two_port(-FREQ, _pair(FREQ)), r"`frequency` must be positive frequencies"),
+    (lambda: two_port(FREQ, np.full((81, 2, 2), np.nan)),
+     r"`z` must be finite \(S = 1 somewhere gives an infinite Z\); got .* at 5e\+06 Hz"),
     (lambda: one_port(_one_port_net(), port=1), r"`port` must be a port index from 0 to 0"),
     (lambda: one_port(_one_port_net(), port=True), r"`port` must be a port index"),
     (lambda: one_port("coil.s1p"), r"`data` must be a Measurement or an skrf.Network"),
@@ -319,22 +335,22 @@ def _one_port_net():
      r"`window` must be None or a band"),
     (lambda: series_resonance_fit(_net(FREQ, (1 + 1j * FREQ).reshape(-1, 1, 1))),
      r"`data` must have a series capacitance"),
-    (lambda: two_port(_net(FREQ, _pair(FREQ)), capacitance=1e-9),
+    (lambda: two_port(*_arrays(FREQ, _pair(FREQ)), capacitance=1e-9),
      r"`capacitance` must be None, 'none', 'auto', 'fit' or a pair"),
-    (lambda: two_port(_net(FREQ, _pair(FREQ)), capacitance="948 pF"),
+    (lambda: two_port(*_arrays(FREQ, _pair(FREQ)), capacitance="948 pF"),
      r"`capacitance` must be None, 'none', 'auto', 'fit' or a pair"),
-    (lambda: two_port(_net(FREQ, _pair(FREQ)), capacitance=(None, "fitt")),
+    (lambda: two_port(*_arrays(FREQ, _pair(FREQ)), capacitance=(None, "fitt")),
      r"`capacitance\[1\]` must be None, 'none', 'auto', 'fit' or a positive capacitance"),
-    (lambda: two_port(_net(FREQ, _pair(FREQ)), capacitance=(-1e-9, None)),
+    (lambda: two_port(*_arrays(FREQ, _pair(FREQ)), capacitance=(-1e-9, None)),
      r"`capacitance\[0\]` must be None, .* or a positive capacitance in F .*got -1e-09"),
-    (lambda: two_port(_net(FREQ, _pair(FREQ)), capacitance=("948 kg", None)),
+    (lambda: two_port(*_arrays(FREQ, _pair(FREQ)), capacitance=("948 kg", None)),
      r"`capacitance\[0\]` must be None, .* or a positive capacitance .*got '948 kg'"),
-    (lambda: two_port(_net(FREQ, _pair(FREQ)), capacitance=(None, "fit")),
+    (lambda: two_port(*_arrays(FREQ, _pair(FREQ)), capacitance=(None, "fit")),
      r"`capacitance\[1\]` must be 'fit' only at a port with a series resonance .* got "
      r"port 2, which has none in 5e\+06-9e\+06 Hz"),
     (lambda: one_port(_net(FREQ, _pair(FREQ)), capacitance="fit"),
      r"`capacitance` must be 'fit' only at a port with a series resonance"),
-    (lambda: two_port(_net(FREQ, _pair(FREQ)), capacitance="fit", fit_near=-1.0),
+    (lambda: two_port(*_arrays(FREQ, _pair(FREQ)), capacitance="fit", fit_near=-1.0),
      r"`fit_near` must be a positive frequency"),
     (lambda: series_resonance(_one_port_net(), tolerance=0),
      r"`tolerance` must be a positive dimensionless"),

@@ -2,7 +2,6 @@
 
 import dataclasses
 import hashlib
-from types import SimpleNamespace
 
 import numpy as np
 import pytest
@@ -74,7 +73,7 @@ def test_experiment_links(design):
 
 def efficiency(design, conditions):
     z = synthetic_impedance(design, Experiment("e", "x", conditions), F0)
-    return float(two_port(SimpleNamespace(f=F0, z=z)).efficiency[0])
+    return float(two_port(F0, z).efficiency[0])
 
 
 def test_noise_free_trends_are_physical(design):

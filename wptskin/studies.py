@@ -28,7 +28,6 @@ from __future__ import annotations
 
 import dataclasses
 import math
-from types import SimpleNamespace
 
 import numpy as np
 
@@ -173,7 +172,7 @@ def experiment_rows(design: Design, group: str) -> list[dict]:
     rows = []
     for e in experiments(design, group):
         z = port_impedance(experiment_link(design, e), f0, ports)
-        eta = float(two_port(SimpleNamespace(f=f0, z=z)).efficiency[0])
+        eta = float(two_port(f0, z).efficiency[0])
         c = e.conditions
         rows.append({"file": e.name, "synthetic": False, "distance": c.distance,
                      "posture": c.posture, "bend_radius": c.bend_radius or math.nan,

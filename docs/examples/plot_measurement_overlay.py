@@ -21,8 +21,6 @@ The file is read with :func:`wptskin.iotools.read_touchstone`, the motor-free mo
 # ``_gallery.py`` beside these scripts finds the repository (for the design files)
 # and ``show`` hands wptskin's figures to pyplot, where sphinx-gallery collects them.
 
-from types import SimpleNamespace
-
 import numpy as np
 from _gallery import ROOT, show
 
@@ -74,11 +72,11 @@ print("\n".join(fit.notes))
 freq = measurement.frequency
 models = {"model": port_impedance(link, freq, tags.ports, tags.capacitors),
           "calibrated": port_impedance(fit.link, freq, tags.ports, tags.capacitors)}
-measured = at_frequency(two_port(measurement), design.frequency)
+measured = at_frequency(two_port(freq, measurement.network.z), design.frequency)
 print(f"\nmaximum efficiency at {design.frequency / 1e6:g} MHz: SYNTHETIC measurement "
       f"{100 * measured['efficiency']:.2f} +- {100 * measured.errors['efficiency']:.2f} %")
 for label, z in models.items():
-    eta = np.interp(design.frequency, freq, two_port(SimpleNamespace(f=freq, z=z)).efficiency)
+    eta = np.interp(design.frequency, freq, two_port(freq, z).efficiency)
     print(f"  {label}: {100 * eta:.2f} %")
 
 fig = show(overlay_figure(freq, measurement.network.z, models,

@@ -95,7 +95,7 @@ def test_spectra_figure_skips_one_ports():
 
     from wptskin.measure.extract import one_port, two_port
 
-    files = [SimpleNamespace(path="a.s2p", result=two_port(SimpleNamespace(f=F, z=pair()))),
+    files = [SimpleNamespace(path="a.s2p", result=two_port(F, pair())),
              SimpleNamespace(path="b.s1p", result=one_port(SimpleNamespace(
                  f=F, z=pair()[:, :1, :1])))]
     fig = spectra_figure(files)

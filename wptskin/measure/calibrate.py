@@ -57,6 +57,7 @@ from wptskin._display import Display
 from wptskin.design import FIT_PARAMETERS, Calibration, Design, check_fit_parameters
 from wptskin.errors import InputError
 from wptskin.link import Link
+from wptskin.measure.extract import at_frequency, two_port
 from wptskin.measure.geometry_fit import TargetFit, fit_targets, pitch_bounds, with_geometry
 from wptskin.measure.impedance_data import network_arrays
 from wptskin.measure.ports import port_impedance, port_indices
@@ -579,14 +580,10 @@ def efficiency_at_design(setup: MeasurementSetup, models: dict, frequency: float
     dict
         ``{"measured": (value, standard error), label: value, ...}`` [1].
     """
-    from types import SimpleNamespace
-
-    from wptskin.measure.extract import at_frequency, two_port
-
     freq = setup.measurement.frequency
-    point = at_frequency(two_port(setup.measurement), frequency)
+    point = at_frequency(two_port(freq, setup.measurement.network.z), frequency)
     out = {"measured": (float(point["efficiency"]), float(point.errors["efficiency"]))}
     for label, z in models.items():
-        eta = two_port(SimpleNamespace(f=freq, z=z)).efficiency
+        eta = two_port(freq, z).efficiency
         out[label] = float(np.interp(frequency, freq, eta))
     return out

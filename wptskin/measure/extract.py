@@ -21,10 +21,25 @@ ports R11 R22 - R21^2 <= 0, so that chi is undefined, or a measured Z whose Herm
 is not positive definite, or a Rollett factor K <= 1) are masked: the efficiency and
 load there are NaN and the frequencies are listed, never turned into numbers.
 
-The functions take a :class:`~wptskin.iotools.touchstone.Measurement` (from
-:func:`~wptskin.iotools.read_touchstone`) or anything with scikit-rf's ``f`` [Hz] and
-``z`` (F, N, N) [ohm] attributes, such as an ``skrf.Network``; skrf itself is never
+:func:`two_port` takes arrays, frequency (F,) [Hz] and z (F, 2, 2) [ohm]; a measurement
+``m`` (:func:`~wptskin.iotools.read_touchstone`) is passed as
+``two_port(m.frequency, m.network.z)``. :func:`one_port` takes a
+:class:`~wptskin.iotools.touchstone.Measurement` or anything with scikit-rf's ``f`` [Hz]
+and ``z`` (F, N, N) [ohm] attributes, such as an ``skrf.Network``; skrf itself is never
 imported here.
+
+Examples
+--------
+Two coupled coils (2.5 and 2.1 uH, M = 0.17 uH, 1.5 and 0.7 ohm) at 6.78 MHz:
+
+>>> import numpy as np
+>>> f = np.array([6.78e6])
+>>> w = 2 * np.pi * f
+>>> z = np.array([[[1.5 + 2.5e-6j * w[0], 0.17e-6j * w[0]],
+...                [0.17e-6j * w[0], 0.7 + 2.1e-6j * w[0]]]])
+>>> res = two_port(f, z)
+>>> round(float(res.coupling[0]), 4), round(float(res.efficiency[0]), 4)
+(0.0742, 0.7542)
 """
 
 from __future__ import annotations
@@ -39,6 +54,7 @@ from wptskin.errors import InputError
 from wptskin.measure.impedance_data import (
     effective_one_port,
     first_zero_crossing,
+    impedance_arrays,
     network_arrays,
     quality_factor,
 )
@@ -145,13 +161,18 @@ def _capacitances(capacitance, freq, z, window, fit_near=None) -> tuple:
     return tuple(zip(*got, strict=True))
 
 
-def two_port(data, *, capacitance=None, window=0.1, fit_near=None) -> TwoPortResult:
+def two_port(frequency, z, *, capacitance=None, window=0.1,
+             fit_near=None) -> TwoPortResult:
     r"""Self and mutual impedances, M, k, Q and maximum efficiency versus frequency.
 
     Parameters
     ----------
-    data : Measurement or skrf.Network
-        A two-port measurement, port 1 the transmitter and port 2 the receiver.
+    frequency : array_like, shape (F,)
+        Strictly increasing positive frequencies [Hz].
+    z : array_like, shape (F, 2, 2), complex
+        The impedance matrix at each frequency [ohm] (scikit-rf's axis order), port 1
+        the transmitter and port 2 the receiver; for a measurement ``m``
+        (:func:`~wptskin.iotools.read_touchstone`), ``m.network.z``.
     capacitance : None, str or (C1, C2), optional
         The series capacitance to take out of L and Q of each side: a value [F] (or a
         string with its unit, ``"948 pF"``); None or ``"none"`` (take none out);
@@ -180,9 +201,10 @@ def two_port(data, *, capacitance=None, window=0.1, fit_near=None) -> TwoPortRes
     Raises
     ------
     InputError
-        If ``data`` is not a two-port network, has non-finite Z, or ``capacitance`` is
-        invalid or ``"fit"`` at a side without a series resonance (``window`` a float
-        and no ``fit_near``).
+        If ``frequency`` is not strictly increasing positive frequencies of shape (F,),
+        ``z`` is not finite of shape (F, 2, 2), or ``capacitance`` is invalid or
+        ``"fit"`` at a side without a series resonance (``window`` a float and no
+        ``fit_near``).
 
     Warns
     -----
@@ -204,9 +226,7 @@ def two_port(data, *, capacitance=None, window=0.1, fit_near=None) -> TwoPortRes
     K = (2 R11 R22 - Re(Z12 Z21)) / abs(Z12 Z21) <= 1. For a passive reciprocal network
     the efficiency equals the maximum available gain (scikit-rf's ``Network.max_gain``).
     """
-    freq, z = network_arrays(data)
-    if z.shape[1] != 2:
-        raise InputError(f"`data` must be a two-port network; got {z.shape[1]} port(s).")
+    freq, z = impedance_arrays(frequency, z, ports=2)
     caps, fits, notes = _capacitances(capacitance, freq, z, window, fit_near)
     omega = 2 * np.pi * freq
     z11, z22, z12, z21 = z[:, 0, 0], z[:, 1, 1], z[:, 0, 1], z[:, 1, 0]

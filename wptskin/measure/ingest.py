@@ -128,8 +128,8 @@ def ingest(paths, frequency=extract.DESIGN_FREQUENCY, window: int = 11,
             try:
                 result = (extract.one_port(measurement, capacitance=settings[0],
                                            fit_near=frequency) if n == 1
-                          else extract.two_port(measurement, capacitance=settings,
-                                                fit_near=frequency))
+                          else extract.two_port(measurement.frequency, measurement.network.z,
+                                                capacitance=settings, fit_near=frequency))
             except InputError as err:
                 raise InputError(err.message, path=str(path)) from err
         for w in caught:  # other warnings go on as they came

@@ -21,7 +21,6 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from types import SimpleNamespace
 
 import numpy as np
 from matplotlib.figure import Figure
@@ -44,7 +43,7 @@ EXPERIMENT_TITLES = {"distance": "efficiency against the TX-RX distance",
 
 
 def _efficiency(frequency, z):
-    result = two_port(SimpleNamespace(f=frequency, z=z))
+    result = two_port(frequency, z)
     return result.efficiency, result.masked
 
 
