@@ -21,7 +21,8 @@ from _gallery import ROOT, show
 
 from wptskin.iotools import read_design
 from wptskin.power.budget import operating_point, supply_for_power
-from wptskin.report.power_figures import budget_text, waterfall_figure
+from wptskin.report.power_figures import waterfall_figure
+from wptskin.report.text import budget_text
 
 design = read_design(ROOT / "coil_designs" / "kanada2025.toml")
 

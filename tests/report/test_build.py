@@ -155,10 +155,10 @@ def test_cli_study_runs_one_section(tmp_path, capsys):
 
 
 def test_cli_study_names_are_the_report_sections():
-    from wptskin.cli import _parser
+    from wptskin.cli.parser import parser
     from wptskin.report.sections import SECTIONS
 
-    commands = next(a for a in _parser()._actions if getattr(a, "choices", None)
+    commands = next(a for a in parser()._actions if getattr(a, "choices", None)
                     and "study" in a.choices)
     study = next(a for a in commands.choices["study"]._actions if a.dest == "study")
     assert list(study.choices) == list(SECTIONS)

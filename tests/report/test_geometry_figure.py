@@ -1,7 +1,7 @@
 import pytest
 from matplotlib.patches import Circle
 
-from wptskin.report.geometry_figure import geometry_figure, save_figure
+from wptskin.report.geometry_figure import geometry_figure
 
 
 @pytest.fixture(scope="module")
@@ -34,8 +34,3 @@ def test_panels_and_what_they_show(design):
     assert radii == [0.025] * 8 + [0.1] * 4
     assert section.get_aspect() == 1.0
 
-
-def test_save_is_atomic_and_writes_png(tmp_path, design):
-    out = save_figure(geometry_figure(design), tmp_path / "sub" / "g.png", dpi=60)
-    assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
-    assert [p.name for p in out.parent.iterdir()] == ["g.png"]

@@ -3,7 +3,7 @@ import numpy as np
 import pytest
 
 from wptskin.posture import fitting_rmse, fitting_study, obstacle_sequence
-from wptskin.report.geometry_figure import save_figure
+from wptskin.report.figure_files import save_figure
 from wptskin.report.posture_figures import fitting_figure, obstacle_figure
 
 matplotlib.use("Agg")

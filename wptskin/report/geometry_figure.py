@@ -1,13 +1,11 @@
 """The geometry drawing of a design: top and side views with dimensions.
 
 Uses matplotlib's object API (:class:`matplotlib.figure.Figure`, no pyplot), so it never
-touches global state or needs a display.
+touches global state or needs a display; write the figure with
+:func:`wptskin.report.figure_files.save_figure`.
 """
 
 from __future__ import annotations
-
-import os
-from pathlib import Path
 
 import numpy as np
 from matplotlib.figure import Figure
@@ -15,10 +13,9 @@ from matplotlib.patches import Circle
 
 from wptskin.design import Design
 from wptskin.geometry import Filament
-from wptskin.iotools.atomic import atomic_path
 from wptskin.units import format_quantity
 
-__all__ = ["geometry_figure", "save_figure", "plane_crossings"]
+__all__ = ["geometry_figure", "plane_crossings"]
 
 _TX_COLOUR = "#b5651d"
 _RX_COLOUR = "#1f5fa8"
@@ -134,29 +131,6 @@ def geometry_figure(design: Design) -> Figure:
     section.set_title("(d) section at the first RX (true scale)", loc="left", fontsize=10)
     section.grid(alpha=0.3)
     return fig
-
-
-def save_figure(fig: Figure, path: str | os.PathLike, dpi: int = 150) -> Path:
-    """Write a figure, going through a temporary file so a failure leaves nothing half-made.
-
-    Parameters
-    ----------
-    fig : matplotlib.figure.Figure
-        The figure.
-    path : str or path-like
-        The output file; its extension selects the format (``.png``, ``.pdf``, ``.svg``).
-    dpi : int, optional
-        Resolution for raster formats.
-
-    Returns
-    -------
-    pathlib.Path
-        The path written.
-    """
-    path = Path(path)
-    with atomic_path(path) as tmp:
-        fig.savefig(tmp, dpi=dpi)
-    return path
 
 
 def _path(ax, f: Filament, axes: tuple[int, int], colour: str, label) -> None:

@@ -1,7 +1,7 @@
 """Figures of measurements: model against measurement, and the paper's experiments.
 
 Uses matplotlib's object API (no pyplot); write the figures with
-:func:`wptskin.report.geometry_figure.save_figure`. Frequencies are drawn in MHz,
+:func:`wptskin.report.figure_files.save_figure`. Frequencies are drawn in MHz,
 lengths in cm, efficiencies in percent.
 
 Examples

@@ -1,7 +1,7 @@
 """Figures of the posture models: the serpenoid fitting study and obstacle-aided locomotion.
 
 Uses matplotlib's object API (:class:`matplotlib.figure.Figure`, no pyplot); write the
-figures with :func:`wptskin.report.geometry_figure.save_figure`. Lengths are drawn in cm.
+figures with :func:`wptskin.report.figure_files.save_figure`. Lengths are drawn in cm.
 
 Examples
 --------

@@ -1,7 +1,8 @@
 """Figures of the power chain: the waterfall of a budget, and power over a gait.
 
 Uses matplotlib's object API (no pyplot); write with
-:func:`wptskin.report.geometry_figure.save_figure`.
+:func:`wptskin.report.figure_files.save_figure`. The budget as text:
+:func:`wptskin.report.text.budget_text`.
 """
 
 from __future__ import annotations
@@ -9,27 +10,9 @@ from __future__ import annotations
 import numpy as np
 from matplotlib.figure import Figure
 
-__all__ = ["waterfall_figure", "gait_power_figure", "budget_text"]
+__all__ = ["waterfall_figure", "gait_power_figure"]
 
 _LOSS, _GAIN, _TOTAL = "#b5651d", "#2e8b57", "#1f5fa8"
-
-
-def budget_text(budget, title: str) -> str:
-    """The waterfall of a :class:`~wptskin.power.budget.PowerBudget` as aligned text."""
-    rows = budget.stages()
-    supply = rows[0][1]
-    width = max(len(name) for name, _ in rows)
-    lines = [title, "", f"{'stage'.ljust(width)}  {'power':>9}  {'of input':>8}",
-             f"{'-' * width}  {'-' * 9}  {'-' * 8}"]
-    for name, value in rows:
-        lines.append(f"{name.ljust(width)}  {value:7.3f} W  {100 * value / supply:6.2f} %")
-    lines += ["", f"delivered {budget.delivered_power:.3f} W of {supply:.3f} W: "
-              f"{100 * budget.efficiency:.1f} % DC to DC"]
-    for u in budget.units:
-        state = "BROWNED OUT" if u.browned_out else "in regulation"
-        lines.append(f"{u.name}: rectifier {u.rectifier.dc_voltage:.2f} V, "
-                     f"{1e3 * u.regulator.input_current:.1f} mA, regulator {state}")
-    return "\n".join(lines)
 
 
 def waterfall_figure(budget, title: str = "") -> Figure:

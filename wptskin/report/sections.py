@@ -289,7 +289,8 @@ def _gait(memo: SharedResults) -> Section:
 
 
 def _power(memo: SharedResults) -> Section:
-    from wptskin.report.power_figures import budget_text, waterfall_figure
+    from wptskin.report.power_figures import waterfall_figure
+    from wptskin.report.text import budget_text
 
     design = memo.design
     result = studies.power(design)

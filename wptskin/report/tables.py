@@ -28,8 +28,8 @@ if TYPE_CHECKING:  # the link (numba, scipy) is not loaded for a design's summar
     from wptskin.link import CoilParameters, LinkSummary
 
 __all__ = ["Row", "Table", "POINTS", "points", "coil_table", "inductance_table", "link_table",
-           "study_table", "reference_table", "metal_table", "width_table", "format_cell",
-           "tidy_values"]
+           "study_table", "reference_table", "metal_table", "ferrite_table", "pipe_table",
+           "width_table", "format_cell", "tidy_values"]
 
 #: The display unit of a difference of two efficiencies (fractions [1]): percentage points.
 POINTS = "pts"
@@ -489,6 +489,51 @@ def metal_table(effects, design: Design) -> Table:
                                              for m in design.metal) or "none",)))
     return Table(f"{design.name}: conducting objects near the coils",
                  tuple(e.name for e in effects), tuple(rows), notes)
+
+
+def ferrite_table(rows, design: Design, height: float) -> Table:
+    """The efficiency with a metal plane above the TX, bare and with ferrite sheets on it.
+
+    Parameters
+    ----------
+    rows : list of (str, float)
+        From :func:`wptskin.link.environment.ferrite_study`: each case's name and the
+        maximum efficiency into all RX [1].
+    design : Design
+        The design.
+    height : float
+        The plane's height above the TX [m], in the title.
+
+    Returns
+    -------
+    Table
+        One column per case.
+    """
+    return Table(f"{design.name}: a stainless plane {100 * height:g} cm above the TX, and "
+                 "ferrite sheets on it (layered half-space model)",
+                 tuple(name for name, _ in rows),
+                 (Row("max efficiency all RX", "percent", tuple(e for _, e in rows)),))
+
+
+def pipe_table(rows, design: Design) -> Table:
+    """The efficiency drop that the design's pipe causes, against its radius and height.
+
+    Parameters
+    ----------
+    rows : list of (float, float, float)
+        From :func:`wptskin.link.environment.pipe_study`: radius [m], height [m] and the
+        efficiency drop [1] of each case.
+    design : Design
+        The design.
+
+    Returns
+    -------
+    Table
+        One column per case, the drop in percentage points.
+    """
+    return Table(f"{design.name}: efficiency drop caused by the pipe",
+                 tuple(f"r {100 * r:g} cm, h {100 * h:g} cm" for r, h, _ in rows),
+                 (Row("drop", POINTS, tuple(d for _, _, d in rows)),))
 
 
 def reference_table(params: CoilParameters, design: Design, reference: Reference) -> Table:
