@@ -193,7 +193,7 @@ class Link:
         (:func:`winding_resistance`, solved once per winding and frequency grid) times
         its wire length over the winding's. Bending a skin conforms the winding; the
         exact solution on the bent coils of the shipped and example designs differs from
-        this by at most 0.4 % at their tightest bends (tests/test_link.py), and a fresh
+        this by at most 0.4 % at their tightest bends (tests/link/test_link.py), and a fresh
         solve per posture would cost seconds. Any other coil is solved as it is.
         """
         coil = self.coils[i]
