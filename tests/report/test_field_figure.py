@@ -32,3 +32,14 @@ def test_figure_draws_two_maps_with_a_colour_bar(design):
     assert axes[1].get_title(loc="left").startswith("(b)")
     assert len(axes[1].lines) == 3  # the three RX outlines
     assert "uT" in axes[2].get_ylabel()
+
+
+def test_field_figure_draws_into_the_figure_given(design, assert_same_drawing):
+    from matplotlib.figure import Figure
+
+    default = field_figure(design, 2.0, resolution=21)
+    outer = Figure(layout="constrained")
+    mine = outer.subfigures(2, 1)[1]
+    assert field_figure(design, 2.0, resolution=21, fig=mine) is mine
+    assert len(mine.axes) == 3 and not outer.subfigs[0].axes  # two maps, the colour bar
+    assert_same_drawing(default, mine)

@@ -1,4 +1,5 @@
 import pytest
+from matplotlib.figure import Figure
 from matplotlib.patches import Circle
 
 from wptskin.report.geometry_figure import geometry_figure
@@ -34,3 +35,12 @@ def test_panels_and_what_they_show(design):
     assert radii == [0.025] * 8 + [0.1] * 4
     assert section.get_aspect() == 1.0
 
+
+
+def test_geometry_figure_draws_into_the_figure_given(design, assert_same_drawing):
+    default = geometry_figure(design)
+    outer = Figure(layout="constrained")
+    mine, _ = outer.subfigures(1, 2)
+    assert geometry_figure(design, fig=mine) is mine
+    assert len(mine.axes) == 4 and not outer.subfigs[1].axes
+    assert_same_drawing(default, mine)

@@ -102,3 +102,36 @@ def test_spectra_figure_skips_one_ports():
     eta, k = fig.axes
     assert len(eta.get_lines()) == 1 and eta.get_lines()[0].get_label() == "a"
     assert np.all(k.get_lines()[0].get_ydata() > 0)
+
+
+def test_measurement_figures_draw_into_the_axes_or_figure_given(assert_same_drawing):
+    from types import SimpleNamespace
+
+    from matplotlib.figure import Figure
+
+    from wptskin.measure.extract import two_port
+
+    measured = pair()
+    measured[3, 0, 0] = -1 + 0j
+    for z in (measured, measured[:, :1, :1]):  # two ports, one port
+        models = {"model": 1.1 * z, "calibrated": z}
+        outer = Figure(layout="constrained")
+        first, second = outer.subfigures(1, 2)
+        assert overlay_figure(F, z, models, "t", 6.78e6, fig=first) is first
+        assert not second.axes
+        assert_same_drawing(overlay_figure(F, z, models, "t", 6.78e6), first)
+    rows = [row(distance=d, efficiency=0.8 - 5 * d, joint_units=u)
+            for d in (0.005, 0.01, 0.02) for u in (False, True)]
+    rows += [row(object=name, efficiency=e) for name, e in (("pipe", 0.6), ("motor", 0.5))]
+    for group in ("distance", "objects"):
+        mine = Figure()
+        left, right = mine.subplots(1, 2)
+        assert experiment_figure(group, rows, ax=left) is mine
+        assert not right.has_data()
+        assert_same_drawing(experiment_figure(group, rows).axes[0], left)
+    files = [SimpleNamespace(path=f"{n}.s2p", result=two_port(F, pair(s)))
+             for n, s in (("a", 1.0), ("b", 1.2))]
+    outer = Figure(layout="constrained")
+    mine = outer.subfigures(1, 2)[1]
+    assert spectra_figure(files, fig=mine) is mine
+    assert_same_drawing(spectra_figure(files), mine)

@@ -78,3 +78,32 @@ def test_posture_bending_and_gait_figures(kanada):
     k_ax, e_ax = gait_figure(phases, results, kanada).axes
     assert len(k_ax.lines) == 3 and len(k_ax.lines[0].get_xdata()) == 3
     assert "all RX, matched" in [line.get_label() for line in e_ax.lines]
+
+
+def test_posture_figures_draw_into_the_axes_or_figure_given(study, kanada,
+                                                            assert_same_drawing):
+    from matplotlib.figure import Figure
+
+    from wptskin.link.bending import bending_study, gait_series, shape_chain
+    from wptskin.report.posture_figures import bending_figure, gait_figure, posture_figure
+
+    chain = shape_chain(kanada, "C", 0.06)
+    coils = kanada.coils(chain)
+    mine = Figure()
+    left, right = mine.subplots(1, 2)
+    assert posture_figure(kanada, chain, coils, "t", ax=right) is mine
+    assert not left.has_data()
+    assert_same_drawing(posture_figure(kanada, chain, coils, "t").axes[0], right)
+    seq = obstacle_sequence([0.08, 0.12, 0.1, 0.3], [0.3, 1.4, -1.1, 0.2], (1, 3),
+                            speed=0.01, duration=20.0, dt=2.0, width=0.05,
+                            total_length=0.6)
+    rows = bending_study(kanada, radii=(0.06,))
+    phases, results = gait_series(kanada, steps=3)
+    for draw, args in ((fitting_figure, (study, 0.5)), (obstacle_figure, (seq, 3)),
+                       (bending_figure, (rows, kanada)),
+                       (gait_figure, (phases, results, kanada))):
+        outer = Figure(layout="constrained")
+        first, second = outer.subfigures(1, 2)
+        assert draw(*args, fig=second) is second
+        assert not first.axes
+        assert_same_drawing(draw(*args), second)

@@ -8,6 +8,7 @@ from matplotlib.figure import Figure
 
 from wptskin.design import Design
 from wptskin.em import magnetic_field
+from wptskin.report._canvas import figure_or_new
 from wptskin.report.geometry_figure import plane_crossings
 
 __all__ = ["field_maps", "field_figure"]
@@ -53,8 +54,17 @@ def field_maps(design: Design, current: float = 1.0, resolution: int = 121):
             "rx_plane": (xs, ys2, np.linalg.norm(plane, axis=-1)), "rx_centres": at_rx}
 
 
-def field_figure(design: Design, current: float = 1.0, resolution: int = 121) -> Figure:
+def field_figure(design: Design, current: float = 1.0, resolution: int = 121, *,
+                 fig=None) -> Figure:
     """Draw :func:`field_maps`: the section at the first RX and the RX plane, in uT.
+
+    Parameters
+    ----------
+    design, current, resolution
+        As for :func:`field_maps`.
+    fig : matplotlib.figure.Figure or SubFigure, optional
+        An empty figure of yours to draw into and return (default: a new 11 x 6.5 in
+        figure).
 
     Returns
     -------
@@ -63,7 +73,7 @@ def field_figure(design: Design, current: float = 1.0, resolution: int = 121) ->
     """
     maps = field_maps(design, current, resolution)
     coils = design.coils()
-    fig = Figure(figsize=(11, 6.5), layout="constrained")
+    fig = figure_or_new(fig, (11, 6.5))
     grid = fig.add_gridspec(2, 1, height_ratios=[1.2, 1.0])
     ax1, ax2 = fig.add_subplot(grid[0]), fig.add_subplot(grid[1])
     ys, zs, vec = maps["section"]

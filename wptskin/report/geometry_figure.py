@@ -13,6 +13,7 @@ from matplotlib.patches import Circle
 
 from wptskin.design import Design
 from wptskin.geometry import Filament
+from wptskin.report._canvas import figure_or_new
 from wptskin.units import format_quantity
 
 __all__ = ["geometry_figure", "plane_crossings"]
@@ -22,13 +23,16 @@ _RX_COLOUR = "#1f5fa8"
 _LOOP_COLOUR = "#2e8b57"
 
 
-def geometry_figure(design: Design) -> Figure:
+def geometry_figure(design: Design, *, fig=None) -> Figure:
     """Draw the coils of a design in top view, side view, an RX detail and a cross-section.
 
     Parameters
     ----------
     design : Design
         The design; coils are placed for the straight body.
+    fig : matplotlib.figure.Figure or SubFigure, optional
+        An empty figure of yours to draw into and return (default: a new 11 x 7.5 in
+        figure).
 
     Returns
     -------
@@ -41,7 +45,7 @@ def geometry_figure(design: Design) -> Figure:
     tx = coils[0]
     rxs = [c for c, role in zip(coils, design.roles, strict=True) if role == "rx"]
     loops = [c for c, role in zip(coils, design.roles, strict=True) if role == "drive"]
-    fig = Figure(figsize=(11, 7.5), layout="constrained")
+    fig = figure_or_new(fig, (11, 7.5))
     grid = fig.add_gridspec(2, 3, height_ratios=[1.0, 1.1])
     top = fig.add_subplot(grid[0, :])
     side = fig.add_subplot(grid[1, 0])

@@ -2,7 +2,8 @@
 
 Uses matplotlib's object API (no pyplot); write the figures with
 :func:`wptskin.report.figure_files.save_figure`. Frequencies are drawn in MHz,
-lengths in cm, efficiencies in percent.
+lengths in cm, efficiencies in percent. Each function draws a new figure, or into the
+axes (``ax=``) or figure (``fig=``) given.
 
 Examples
 --------
@@ -27,6 +28,7 @@ from matplotlib.figure import Figure
 
 from wptskin.errors import InputError
 from wptskin.measure.extract import DESIGN_FREQUENCY, two_port
+from wptskin.report._canvas import axes_or_new, figure_or_new
 from wptskin.report.marks import Mark
 from wptskin.report.study_figures import draw_marks, zoom_efficiency
 
@@ -48,7 +50,7 @@ def _efficiency(frequency, z):
 
 
 def overlay_figure(frequency, measured, models: dict, title: str = "",
-                   design_frequency: float = DESIGN_FREQUENCY) -> Figure:
+                   design_frequency: float = DESIGN_FREQUENCY, *, fig=None) -> Figure:
     """Z11, Z22, Z21 and the maximum efficiency against frequency, models over a measurement.
 
     Parameters
@@ -64,6 +66,9 @@ def overlay_figure(frequency, measured, models: dict, title: str = "",
         The figure's title.
     design_frequency : float, optional
         Marked with a vertical line [Hz].
+    fig : matplotlib.figure.Figure or SubFigure, optional
+        An empty figure of yours to draw into and return (default: a new figure, 11 x 7.5
+        in for two ports, 11 x 4.2 in for one).
 
     Returns
     -------
@@ -77,7 +82,7 @@ def overlay_figure(frequency, measured, models: dict, title: str = "",
     z = np.asarray(measured, dtype=complex)
     mhz = f / 1e6
     ports = z.shape[1]
-    fig = Figure(figsize=(11, 7.5 if ports == 2 else 4.2), layout="constrained")
+    fig = figure_or_new(fig, (11, 7.5 if ports == 2 else 4.2))
     if title:
         fig.suptitle(title)
     if ports == 2:
@@ -152,7 +157,7 @@ def _units_label(value) -> str:
 
 
 def experiment_figure(group: str, rows: list[dict], title: str = "",
-                      marks: Sequence[Mark] = ()) -> Figure:
+                      marks: Sequence[Mark] = (), *, ax=None) -> Figure:
     """One of the paper's experiments from ingested summary rows.
 
     Parameters
@@ -167,6 +172,8 @@ def experiment_figure(group: str, rows: list[dict], title: str = "",
         Reference values to compare with (:func:`~wptskin.report.study_figures.draw_marks`),
         ``y`` an efficiency [1]; ``x`` a distance or bending radius [m], or an object's
         name on the objects plot; None for a horizontal line.
+    ax : matplotlib.axes.Axes, optional
+        Draw into these axes (of a figure of yours) instead of a new 7 x 4.5 in figure.
 
     Returns
     -------
@@ -177,7 +184,8 @@ def experiment_figure(group: str, rows: list[dict], title: str = "",
         line; objects: one point per object (the mean of its files), labelled with its
         efficiency and its change from "none" in percentage points, "none" also as a
         dotted line. The efficiency axis is zoomed to the data, error bars and marks
-        (:func:`~wptskin.report.study_figures.zoom_efficiency`).
+        (:func:`~wptskin.report.study_figures.zoom_efficiency`). The figure of ``ax`` if
+        one was given.
 
     Raises
     ------
@@ -186,8 +194,7 @@ def experiment_figure(group: str, rows: list[dict], title: str = "",
     """
     if group not in EXPERIMENT_TITLES:
         raise InputError(f"`group` must be one of {list(EXPERIMENT_TITLES)}; got {group!r}.")
-    fig = Figure(figsize=(7, 4.5), layout="constrained")
-    ax = fig.add_subplot()
+    fig, ax = axes_or_new(ax, (7, 4.5))
     ax.set_title(title or EXPERIMENT_TITLES[group])
     synthetic = any(r["synthetic"] for r in rows)
     shown: list[float] = []
@@ -255,7 +262,7 @@ def experiment_figure(group: str, rows: list[dict], title: str = "",
     return fig
 
 
-def spectra_figure(files, labels=None) -> Figure:
+def spectra_figure(files, labels=None, *, fig=None) -> Figure:
     """Maximum efficiency and |k| against frequency for ingested two-port files.
 
     Parameters
@@ -264,6 +271,9 @@ def spectra_figure(files, labels=None) -> Figure:
         From :func:`wptskin.measure.ingest.ingest`; one-port files are skipped.
     labels : sequence of str, optional
         Legend labels (default: the file names).
+    fig : matplotlib.figure.Figure or SubFigure, optional
+        An empty figure of yours to draw into and return (default: a new 13 x 4.8 in
+        figure).
 
     Returns
     -------
@@ -275,7 +285,7 @@ def spectra_figure(files, labels=None) -> Figure:
     """
     from pathlib import Path
 
-    fig = Figure(figsize=(13, 4.8), layout="constrained")
+    fig = figure_or_new(fig, (13, 4.8))
     ax_eta, ax_k = fig.subplots(1, 2, sharex=True)
     labels = [Path(f.path).stem for f in files] if labels is None else list(labels)
     for item, label in zip(files, labels, strict=True):

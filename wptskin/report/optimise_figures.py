@@ -1,6 +1,7 @@
 """Figures of an optimisation: the search, the objective around the optimum, the front.
 
-Uses matplotlib's object API (no pyplot).
+Uses matplotlib's object API (no pyplot); each function draws a new figure, or into the
+axes (``ax=``) or figure (``fig=``) given.
 """
 
 from __future__ import annotations
@@ -11,6 +12,7 @@ from matplotlib.figure import Figure
 from wptskin.errors import InputError
 from wptskin.optimise.objectives import OBJECTIVES
 from wptskin.optimise.spec import CONSTRAINT_DIMENSIONS, INTEGER_PARAMETERS
+from wptskin.report._canvas import axes_or_new, figure_or_new
 from wptskin.report.tables import points
 from wptskin.sweep.parameters import parameter_dimension
 from wptskin.units import SI_UNITS, ureg
@@ -37,7 +39,7 @@ def _label(name: str, unit: str) -> str:
     return f"{name} [{unit}]" if unit else name
 
 
-def optimisation_figure(study, title: str = "") -> Figure:
+def optimisation_figure(study, title: str = "", *, fig=None) -> Figure:
     """The evaluations of an optimisation and the objective against its first parameter.
 
     Parameters
@@ -46,6 +48,9 @@ def optimisation_figure(study, title: str = "") -> Figure:
         From :func:`wptskin.optimise.spec.design_study`.
     title : str, optional
         The figure's title.
+    fig : matplotlib.figure.Figure or SubFigure, optional
+        An empty figure of yours to draw into and return (default: a new 11 x 4.2 in
+        figure).
 
     Returns
     -------
@@ -66,7 +71,7 @@ def optimisation_figure(study, title: str = "") -> Figure:
     goal = getattr(problem, "objective_name", problem.objective)
     y_scale, y_unit = _axis(_kind(goal))
     integer = tuple(getattr(problem, "integer", ()))
-    fig = Figure(figsize=(11, 4.2), layout="constrained")
+    fig = figure_or_new(fig, (11, 4.2))
     ax_h, ax_x = fig.subplots(1, 2)
     order = np.arange(1, len(objective) + 1)
     ok = feasible & np.isfinite(objective)
@@ -100,7 +105,7 @@ def optimisation_figure(study, title: str = "") -> Figure:
     return fig
 
 
-def pareto_figure(front, title: str = "") -> Figure:
+def pareto_figure(front, title: str = "", *, ax=None) -> Figure:
     """The sampled designs of two objectives and their non-dominated front.
 
     Parameters
@@ -109,20 +114,21 @@ def pareto_figure(front, title: str = "") -> Figure:
         From :func:`wptskin.optimise.pareto.pareto_front`.
     title : str, optional
         The figure's title.
+    ax : matplotlib.axes.Axes, optional
+        Draw into these axes (of a figure of yours) instead of a new 7 x 4.5 in figure.
 
     Returns
     -------
     matplotlib.figure.Figure
         Every feasible sample (grey) and the front (line and dots), first objective on
         the y axis, second on the x axis, each in its unit (efficiencies in %, a mass in
-        g, a length in cm, a power in W).
+        g, a length in cm, a power in W); the figure of ``ax`` if one was given.
     """
     a, b = front.objectives
     values = np.asarray(front.values, dtype=float)
     scale_a, unit_a = _axis(_kind(a))
     scale_b, unit_b = _axis(_kind(b))
-    fig = Figure(figsize=(7, 4.5), layout="constrained")
-    ax = fig.add_subplot()
+    fig, ax = axes_or_new(ax, (7, 4.5))
     ok = np.asarray(front.feasible, dtype=bool) & np.all(np.isfinite(values), axis=1)
     ax.plot(scale_b * values[ok, 1], scale_a * values[ok, 0], "o", color="0.7", mfc="none",
             label="sampled designs")

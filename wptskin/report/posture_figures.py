@@ -2,6 +2,7 @@
 
 Uses matplotlib's object API (:class:`matplotlib.figure.Figure`, no pyplot); write the
 figures with :func:`wptskin.report.figure_files.save_figure`. Lengths are drawn in cm.
+Each function draws a new figure, or into the axes (``ax=``) or figure (``fig=``) given.
 
 Examples
 --------
@@ -26,6 +27,7 @@ from wptskin.posture import (
     serpenoid_points,
     winding_angle,
 )
+from wptskin.report._canvas import axes_or_new, figure_or_new
 from wptskin.report.marks import Mark
 from wptskin.report.study_figures import draw_marks, zoom_efficiency
 
@@ -38,7 +40,7 @@ _HELD_COLOUR = "#2e8b57"
 _LETTERS = "abcdefghijklmnopqrstuvwxyz"
 
 
-def fitting_figure(study: FittingStudy, phase: float = 0.0) -> Figure:
+def fitting_figure(study: FittingStudy, phase: float = 0.0, *, fig=None) -> Figure:
     """RMSE against N, and the fitted arc chains over the serpenoid.
 
     Parameters
@@ -47,6 +49,9 @@ def fitting_figure(study: FittingStudy, phase: float = 0.0) -> Figure:
         From :func:`wptskin.posture.fitting_study`.
     phase : float, optional
         omega t [rad] of the drawn chains (panels b onwards).
+    fig : matplotlib.figure.Figure or SubFigure, optional
+        An empty figure of yours to draw into and return (default: a new figure,
+        12 in wide).
 
     Returns
     -------
@@ -60,7 +65,7 @@ def fitting_figure(study: FittingStudy, phase: float = 0.0) -> Figure:
     """
     counts = np.asarray(study.segment_counts)
     table = study.table()
-    fig = Figure(figsize=(12, 1.6 * max(len(counts), 3) + 0.8), layout="constrained")
+    fig = figure_or_new(fig, (12, 1.6 * max(len(counts), 3) + 0.8))
     grid = fig.add_gridspec(len(counts), 2, width_ratios=[1.0, 1.6])
     ax = fig.add_subplot(grid[:, 0])
     equal_at = np.array([fitting_rmse(np.full(n, study.total_length / n), study.alpha0,
@@ -115,7 +120,7 @@ def fitting_figure(study: FittingStudy, phase: float = 0.0) -> Figure:
     return fig
 
 
-def obstacle_figure(sequence: ObstacleSequence, snapshots: int = 5) -> Figure:
+def obstacle_figure(sequence: ObstacleSequence, snapshots: int = 5, *, fig=None) -> Figure:
     """Snapshots of obstacle-aided locomotion and the joint positions over time.
 
     Parameters
@@ -124,6 +129,8 @@ def obstacle_figure(sequence: ObstacleSequence, snapshots: int = 5) -> Figure:
         From :func:`wptskin.posture.obstacle_sequence`.
     snapshots : int, optional
         Number of postures drawn, equally spaced in time over the first travel.
+    fig : matplotlib.figure.Figure or SubFigure, optional
+        An empty figure of yours to draw into and return (default: a new 11 x 4.5 in figure).
 
     Returns
     -------
@@ -132,7 +139,7 @@ def obstacle_figure(sequence: ObstacleSequence, snapshots: int = 5) -> Figure:
         green; (b) the arc length of every joint unit against time [cm], with the resets
         marked.
     """
-    fig = Figure(figsize=(11, 4.5), layout="constrained")
+    fig = figure_or_new(fig, (11, 4.5))
     shape_ax, time_ax = fig.subplots(1, 2, width_ratios=[1.4, 1.0])
     j, k = sequence.held
     first = np.flatnonzero(sequence.times <= sequence.travel_time + 1e-12)
@@ -172,7 +179,7 @@ def obstacle_figure(sequence: ObstacleSequence, snapshots: int = 5) -> Figure:
 _TX, _RX, _LOOP = "#b5651d", "#1f5fa8", "#2e8b57"
 
 
-def posture_figure(design, chain, coils, title: str = "") -> Figure:
+def posture_figure(design, chain, coils, title: str = "", *, ax=None) -> Figure:
     """The robot's centreline and its coils drawn to scale, seen from above.
 
     Parameters
@@ -185,14 +192,16 @@ def posture_figure(design, chain, coils, title: str = "") -> Figure:
         ``design.coils(chain, ...)``.
     title : str, optional
         Figure title.
+    ax : matplotlib.axes.Axes, optional
+        Draw into these axes (of a figure of yours) instead of a new 8 x 6 in figure.
 
     Returns
     -------
     matplotlib.figure.Figure
-        Centreline with its joints, the TX, the RX coils (named) and any drive loop, in cm.
+        Centreline with its joints, the TX, the RX coils (named) and any drive loop, in
+        cm; the figure of ``ax`` if one was given.
     """
-    fig = Figure(figsize=(8, 6), layout="constrained")
-    ax = fig.add_subplot()
+    fig, ax = axes_or_new(ax, (8, 6))
     s = np.linspace(0, chain.total_length, 400)
     pos = chain.frame(s)[0]
     ax.plot(100 * pos[:, 0], 100 * pos[:, 1], color="0.6", ls="--", lw=0.9,
@@ -234,7 +243,7 @@ def _bending_groups(rows):
     return groups
 
 
-def bending_figure(rows, design, marks: Sequence[Mark] = ()) -> Figure:
+def bending_figure(rows, design, marks: Sequence[Mark] = (), *, fig=None) -> Figure:
     """Efficiency and TX inductance against bending radius for C and S shapes.
 
     Parameters
@@ -249,6 +258,9 @@ def bending_figure(rows, design, marks: Sequence[Mark] = ()) -> Figure:
         (:func:`~wptskin.report.study_figures.draw_marks`): ``y`` an efficiency [1],
         ``x`` a bending radius [m] or None for a line (the lowest efficiency measured in
         any bend, say).
+    fig : matplotlib.figure.Figure or SubFigure, optional
+        An empty figure of yours to draw into and return (default: a new 10 x 4 in
+        figure, 15 x 4 in on a side wall).
 
     Returns
     -------
@@ -265,7 +277,7 @@ def bending_figure(rows, design, marks: Sequence[Mark] = ()) -> Figure:
     groups = _bending_groups(rows)
     sides = list(dict.fromkeys(side for _, side in groups))
     on_wall = sides != [None]
-    fig = Figure(figsize=(15 if on_wall else 10, 4), layout="constrained")
+    fig = figure_or_new(fig, (15 if on_wall else 10, 4))
     panels = [fig.add_subplot(1, len(sides) + 1, i + 1) for i in range(len(sides) + 1)]
     effs, ind = panels[:-1], panels[-1]
     shown = [100 * straight.joint_max_efficiency]
@@ -321,7 +333,7 @@ def bending_figure(rows, design, marks: Sequence[Mark] = ()) -> Figure:
     return fig
 
 
-def gait_figure(phases, results, design) -> Figure:
+def gait_figure(phases, results, design, *, fig=None) -> Figure:
     """Coupling and efficiency of every RX over one gait cycle.
 
     Parameters
@@ -332,6 +344,8 @@ def gait_figure(phases, results, design) -> Figure:
         From :func:`wptskin.link.bending.gait_series`.
     design : Design
         The design.
+    fig : matplotlib.figure.Figure or SubFigure, optional
+        An empty figure of yours to draw into and return (default: a new 10 x 4 in figure).
 
     Returns
     -------
@@ -339,7 +353,7 @@ def gait_figure(phases, results, design) -> Figure:
         (a) k(t) per RX; (b) the maximum efficiency per RX and the total, with the
         fixed-tuning total dashed.
     """
-    fig = Figure(figsize=(10, 4), layout="constrained")
+    fig = figure_or_new(fig, (10, 4))
     kax, eax = fig.add_subplot(1, 2, 1), fig.add_subplot(1, 2, 2)
     k = np.array([r.coupling for r in results])
     eta = np.array([r.max_efficiency for r in results])

@@ -1,7 +1,8 @@
 """Figures of the power chain: the waterfall of a budget, and power over a gait.
 
 Uses matplotlib's object API (no pyplot); write with
-:func:`wptskin.report.figure_files.save_figure`. The budget as text:
+:func:`wptskin.report.figure_files.save_figure`. Each function draws a new figure, or
+into the axes (``ax=``) or figure (``fig=``) given. The budget as text:
 :func:`wptskin.report.text.budget_text`.
 """
 
@@ -10,12 +11,14 @@ from __future__ import annotations
 import numpy as np
 from matplotlib.figure import Figure
 
+from wptskin.report._canvas import axes_or_new, figure_or_new
+
 __all__ = ["waterfall_figure", "gait_power_figure"]
 
 _LOSS, _GAIN, _TOTAL = "#b5651d", "#2e8b57", "#1f5fa8"
 
 
-def waterfall_figure(budget, title: str = "") -> Figure:
+def waterfall_figure(budget, title: str = "", *, ax=None) -> Figure:
     """Where the watts go: the supply, each loss taken off in turn, the delivered power.
 
     Parameters
@@ -24,18 +27,21 @@ def waterfall_figure(budget, title: str = "") -> Figure:
         From :func:`wptskin.power.budget.operating_point`.
     title : str, optional
         The figure's title.
+    ax : matplotlib.axes.Axes, optional
+        Draw into these axes (of a figure of yours) instead of a new figure (9 in wide,
+        0.32 in per bar).
 
     Returns
     -------
     matplotlib.figure.Figure
         A horizontal waterfall: the supply bar (blue), each loss as a brown bar ending
         where the power left after it begins, the power delivered to each unit (green),
-        each bar labelled in W and in percent of the input.
+        each bar labelled in W and in percent of the input; the figure of ``ax`` if one
+        was given.
     """
     rows = [r for r in budget.stages() if r[1] > 1e-6 or r[0] == "DC supply"]
     supply = rows[0][1]
-    fig = Figure(figsize=(9, 0.32 * len(rows) + 1.6), layout="constrained")
-    ax = fig.add_subplot()
+    fig, ax = axes_or_new(ax, (9, 0.32 * len(rows) + 1.6))
     level = supply
     for y, (name, value) in enumerate(rows):
         if name == "DC supply":
@@ -60,7 +66,7 @@ def waterfall_figure(budget, title: str = "") -> Figure:
     return fig
 
 
-def gait_power_figure(result, title: str = "") -> Figure:
+def gait_power_figure(result, title: str = "", *, fig=None) -> Figure:
     """Power to each joint unit and its cell's charge over a gait.
 
     Parameters
@@ -69,6 +75,8 @@ def gait_power_figure(result, title: str = "") -> Figure:
         From :func:`wptskin.power.gait.gait_power`.
     title : str, optional
         The figure's title.
+    fig : matplotlib.figure.Figure or SubFigure, optional
+        An empty figure of yours to draw into and return (default: a new 10 x 8 in figure).
 
     Returns
     -------
@@ -78,7 +86,7 @@ def gait_power_figure(result, title: str = "") -> Figure:
         state of charge [%], brown-outs marked with red crosses.
     """
     t = result.times
-    fig = Figure(figsize=(10, 8), layout="constrained")
+    fig = figure_or_new(fig, (10, 8))
     ax_p, ax_c, ax_q = fig.subplots(3, 1, sharex=True)
     for k, name in enumerate(result.names):
         line, = ax_p.step(t, result.board_input[:, k], where="post", label=f"{name}: link")

@@ -31,6 +31,7 @@ import numpy as np
 from matplotlib.figure import Figure
 
 from wptskin.errors import InputError
+from wptskin.report._canvas import axes_or_new
 from wptskin.report.marks import Mark
 
 __all__ = ["width_figure", "draw_marks", "zoom_efficiency", "MARK_COLOUR"]
@@ -166,7 +167,8 @@ def zoom_efficiency(ax, values, *, margin: float = 0.08, headroom: float = 0.0,
     return lo, hi
 
 
-def width_figure(study, title: str = "", marks: Sequence[Mark] = ()) -> Figure:
+def width_figure(study, title: str = "", marks: Sequence[Mark] = (), *,
+                 ax=None) -> Figure:
     """Maximum efficiency against the TX width, without and with the motors.
 
     Parameters
@@ -177,19 +179,20 @@ def width_figure(study, title: str = "", marks: Sequence[Mark] = ()) -> Figure:
         The figure's title (default: the study's measure).
     marks : sequence of Mark, optional
         Reference values (:func:`draw_marks`): ``x`` a width [m], ``y`` an efficiency [1].
+    ax : matplotlib.axes.Axes, optional
+        Draw into these axes (of a figure of yours) instead of a new 7 x 4.2 in figure.
 
     Returns
     -------
     matplotlib.figure.Figure
         Efficiency [%] against width [cm], the best width of each curve marked, the
         efficiency axis (labelled with the measure) zoomed to the curves and the marks
-        (:func:`zoom_efficiency`).
+        (:func:`zoom_efficiency`); the figure of ``ax`` if one was given.
     """
     points = study.points
     w = np.array([p.width for p in points]) * 100
     metal = ", ".join(study.metal) or "metal"
-    fig = Figure(figsize=(7, 4.2), layout="constrained")
-    ax = fig.add_subplot()
+    fig, ax = axes_or_new(ax, (7, 4.2))
     shown = []
     for values, label, marker in (
             (np.array([p.efficiency for p in points]), f"without {metal}", "o"),
