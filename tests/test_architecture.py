@@ -103,6 +103,36 @@ def test_import_wptskin_loads_neither_matplotlib_nor_skrf():
     assert out == "[]"
 
 
+def test_the_physics_loads_no_units_files_or_plots():
+    """Importing and using em and geometry (on SI floats) loads none of pint, dask, skrf,
+    matplotlib: units live at the edges."""
+    code = ("import sys, wptskin, wptskin.em, wptskin.geometry, wptskin.circuit, "
+            "wptskin.posture\n"
+            "from wptskin.geometry import circular_loop\n"
+            "from wptskin.em import self_inductance\n"
+            "self_inductance(circular_loop(radius=0.01, wire_radius=5e-4), frequency=6.78e6)\n"
+            "print(sorted({m.split('.')[0] for m in sys.modules} & "
+            "{'pint', 'dask', 'skrf', 'matplotlib'}))")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         check=True).stdout.strip()
+    assert out == "[]"
+
+
+@pytest.mark.parametrize("path", sorted(p for folder in PHYSICS
+                                        for p in (PACKAGE / folder).rglob("*.py")),
+                         ids=lambda p: f"{p.parent.name}/{p.name}")
+def test_the_physics_folders_import_no_units(path):
+    """Strings and quantities reach the physics only through the leaf validators
+    (``wptskin._validate``), which convert them once, on entry."""
+    tree = ast.parse(path.read_text(encoding="utf-8"))
+    for node in ast.walk(tree):
+        names = ([a.name for a in node.names] if isinstance(node, ast.Import) else
+                 [node.module or ""] if isinstance(node, ast.ImportFrom) else [])
+        for name in names:
+            assert name.split(".")[0] != "pint" and not name.startswith("wptskin.units"), (
+                f"{path.relative_to(PACKAGE)} imports {name}")
+
+
 HEAVY = ("pint", "dask", "scipy", "numba", "matplotlib", "skrf", "xarray", "jinja2", "tqdm")
 
 

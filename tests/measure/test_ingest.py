@@ -86,7 +86,8 @@ def test_untagged_file_and_no_groups(real):
     # the real pair (manifest: |k| ~ 0.022 at 6.78 MHz). Only its RX has a series
     # resonance anywhere in 1-15 MHz, so only port 2's capacitor is fitted out (as
     # extract.two_port with capacitance=(None, "fit") gives: L1 3.63 uH, L2 6.01 uH, see
-    # tests/measure/test_extract.py; port 1: tests/measure/test_deembedding.py), and the row says so
+    # tests/measure/test_extract.py; port 1: tests/measure/test_deembedding.py), and the
+    # row says so
     assert 0.015 < abs(row["k"]) < 0.03
     assert row["l1"] == pytest.approx(3.63e-6, rel=5e-3, abs=0)
     assert row["l2"] == pytest.approx(6.01e-6, rel=5e-3, abs=0)
