@@ -36,6 +36,11 @@ autodoc_default_options = {"members": True, "inherited-members": False}
 numpydoc_show_class_members = False
 numpydoc_class_members_toctree = False
 numpydoc_xref_param_type = False
+# A package's page documents the names it re-exports from its modules (its __all__), so
+# each such name has two pages (wptskin.link.LinkSummary, wptskin.link.summary.LinkSummary);
+# an annotation autodoc cannot evaluate (a TYPE_CHECKING import) then finds both, and
+# Sphinx links the first, which is right either way. Only that ambiguity is silenced.
+suppress_warnings = ["ref.python"]
 
 sphinx_gallery_conf = {
     "examples_dirs": "examples",
