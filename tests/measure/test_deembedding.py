@@ -12,7 +12,6 @@ from __future__ import annotations
 
 import math
 import warnings
-from types import SimpleNamespace
 
 import numpy as np
 import pytest
@@ -48,7 +47,8 @@ def _pair(caps=(C1, C2)):
 
 
 def _one(z):
-    return SimpleNamespace(f=F, z=np.asarray(z).reshape(-1, 1, 1))
+    """Frequency (F,) [Hz] and Z (F, 1, 1) [ohm] of a one-port with impedance ``z`` (F,)."""
+    return F, np.asarray(z).reshape(-1, 1, 1)
 
 
 @pytest.fixture(scope="module")
@@ -127,22 +127,22 @@ def test_series_resonance_needs_a_series_rlc():
         cp = 1 / ((2 * np.pi * fp)**2 * ell)
         z = 1 / (1 / (r + 1j * W * ell) + 1j * W * cp) + 1 / (1j * W * cs)
         assert zero_crossings(F, z.imag, "rising").size == 1
-        found[fp] = series_resonance(_one(z))
+        found[fp] = series_resonance(*_one(z))
     assert found[30e6] is not None and found[12e6] is not None
     assert found[30e6].capacitance == pytest.approx(cs, rel=0.06)  # L_eff rises with f
     assert found[8e6] is None and found[7.2e6] is None
     z = 1 / (1 / (r + 1j * W * ell) + 1j * W * cp) + 1 / (1j * W * cs)
-    assert series_resonance(_one(z), tolerance=0.2) is not None
+    assert series_resonance(*_one(z), tolerance=0.2) is not None
     # a coil with only its self-resonance (X falls through zero there): no series one
     coil = 1 / (1 / (r + 1j * W * ell) + 1j * W / ((2 * np.pi * 9e6)**2 * ell))
     assert zero_crossings(F, coil.imag, "falling").size == 1
-    assert series_resonance(_one(coil)) is None
-    assert series_resonance(_one(r + 1j * W * ell)) is None  # no crossing at all
+    assert series_resonance(*_one(coil)) is None
+    assert series_resonance(*_one(r + 1j * W * ell)) is None  # no crossing at all
     # a band: fitted if a rising crossing lies in it
     tuned = r + 1j * (W * ell - 1 / (W * cs))
-    assert series_resonance(_one(tuned), window=(6e6, 7.5e6)).capacitance == pytest.approx(
+    assert series_resonance(*_one(tuned), window=(6e6, 7.5e6)).capacitance == pytest.approx(
         cs, rel=1e-9)
-    assert series_resonance(_one(tuned), window=(8e6, 9e6)) is None
+    assert series_resonance(*_one(tuned), window=(8e6, 9e6)) is None
 
 
 def test_zero_crossings_by_direction():
@@ -161,15 +161,15 @@ def test_zero_crossings_by_direction():
 
 def test_one_port_takes_a_series_capacitor_out():
     z = R1 + 1j * (W * L1 - 1 / (W * C1))
-    res = one_port(_one(z), capacitance="auto")
+    res = one_port(*_one(z), capacitance="auto")
     assert res.capacitance == pytest.approx(C1, rel=1e-9, abs=0)
     np.testing.assert_allclose(res.inductance, L1, rtol=1e-9)
     np.testing.assert_allclose(res.quality_factor, W * L1 / R1, rtol=1e-9)
     np.testing.assert_allclose(res.impedance, z, rtol=0)  # Z stays as measured
     assert res.inductance_notes == (inductance_note(res.capacitance),)
-    raw = one_port(_one(z))
+    raw = one_port(*_one(z))
     assert raw.capacitance is None and raw.inductance_notes == (EFFECTIVE_INDUCTANCE,)
-    assert one_port(_one(R1 + 1j * W * L1), capacitance="auto").capacitance is None
+    assert one_port(*_one(R1 + 1j * W * L1), capacitance="auto").capacitance is None
 
 
 def test_the_design_point_says_what_each_l_is():
@@ -178,7 +178,7 @@ def test_the_design_point_says_what_each_l_is():
     assert point.inductance_notes == res.inductance_notes
     assert point.capacitance == res.capacitance
     assert point["l2"] == pytest.approx(L2, rel=1e-9)
-    single = at_frequency(one_port(_one(R1 + 1j * W * L1)), 6.78e6)
+    single = at_frequency(one_port(*_one(R1 + 1j * W * L1)), 6.78e6)
     assert single.inductance_notes == (EFFECTIVE_INDUCTANCE,)
     assert single.capacitance == (None,)
 

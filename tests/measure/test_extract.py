@@ -9,7 +9,6 @@ the tests skip when that folder is absent.
 from __future__ import annotations
 
 import math
-from types import SimpleNamespace
 
 import numpy as np
 import pytest
@@ -35,7 +34,7 @@ def _net(freq, z) -> skrf.Network:
 
 
 def _arrays(freq, z) -> tuple[np.ndarray, np.ndarray]:
-    """The frequency and Z of :func:`_net`, for two_port (after skrf's round trip)."""
+    """The frequency and Z of :func:`_net`, for the extraction (after skrf's round trip)."""
     net = _net(freq, z)
     return net.f, net.z
 
@@ -74,7 +73,7 @@ FREQ = np.linspace(5e6, 9e6, 81)
 def test_one_port_recovers_l_r_q_exactly():
     ell, r = 2.8e-6, 0.13
     w = 2 * np.pi * FREQ
-    res = one_port(_net(FREQ, (r + 1j * w * ell).reshape(-1, 1, 1)))
+    res = one_port(*_arrays(FREQ, (r + 1j * w * ell).reshape(-1, 1, 1)))
     assert isinstance(res, OnePortResult)
     np.testing.assert_allclose(res.inductance, ell, rtol=1e-12)
     np.testing.assert_allclose(res.resistance, r, rtol=1e-12)
@@ -85,7 +84,7 @@ def test_one_port_recovers_l_r_q_exactly():
 def test_one_port_masks_negative_resistance_and_finds_resonance():
     z = _rlc(FREQ)
     z[3] = -0.2 + 1j * z[3].imag
-    res = one_port(_net(FREQ, z.reshape(-1, 1, 1)))
+    res = one_port(*_arrays(FREQ, z.reshape(-1, 1, 1)))
     assert res.unphysical.tolist() == [i == 3 for i in range(FREQ.size)]
     assert res.unphysical_frequency.tolist() == [FREQ[3]]
     assert np.isnan(res.quality_factor[3]) and np.isfinite(np.delete(res.quality_factor, 3)).all()
@@ -102,7 +101,7 @@ def test_zero_crossings_exact_zero_and_both_directions():
 
 
 def test_series_resonance_fit_exact():
-    fit = series_resonance_fit(_net(FREQ, _rlc(FREQ).reshape(-1, 1, 1)))
+    fit = series_resonance_fit(*_arrays(FREQ, _rlc(FREQ).reshape(-1, 1, 1)))
     assert fit.inductance == pytest.approx(1e-6, rel=1e-12)
     assert fit.capacitance == pytest.approx(550e-12, rel=1e-12)
     assert fit.resistance == pytest.approx(0.5, rel=1e-12)
@@ -117,7 +116,7 @@ def test_series_resonance_fit_with_noise(window):
     rng = np.random.default_rng(678)
     z = _rlc(FREQ) + 0.01 * (rng.standard_normal(FREQ.size)
                              + 1j * rng.standard_normal(FREQ.size))
-    fit = series_resonance_fit(_net(FREQ, z.reshape(-1, 1, 1)), window=window)
+    fit = series_resonance_fit(*_arrays(FREQ, z.reshape(-1, 1, 1)), window=window)
     for value, err, true in [(fit.inductance, fit.inductance_error, 1e-6),
                              (fit.capacitance, fit.capacitance_error, 550e-12),
                              (fit.resistance, fit.resistance_error, 0.5)]:
@@ -279,7 +278,7 @@ def test_real_sample_efficiency_equals_skrf_max_gain(sample):
 
 
 def test_real_rx_series_resonance_fit(sample):
-    fit = series_resonance_fit(sample, port=1, window=0.1)
+    fit = series_resonance_fit(sample.frequency, sample.network.z, port=1, window=0.1)
     assert fit.resonance == pytest.approx(6.78e6, rel=2e-3)  # the author's target
     assert fit.capacitance == pytest.approx(91.5e-12, rel=1e-2)
     assert fit.inductance == pytest.approx(6.03e-6, rel=1e-2)
@@ -288,7 +287,7 @@ def test_real_rx_series_resonance_fit(sample):
 def test_inductor_sweep_at_1_mhz(corpus):
     with pytest.warns(WptskinWarning):
         meas = read_touchstone(corpus("ferrite-cores_inductor-sweep.s1p"))
-    res = one_port(meas)
+    res = one_port(meas.frequency, meas.network.z)
     est = at_frequency(res, 1e6)
     # MANIFEST.md: about 2.8 uH, Q about 136 at 1 MHz, SRF about 54 MHz (approximate)
     assert est["inductance"] == pytest.approx(2.8e-6, rel=0.03)
@@ -300,8 +299,9 @@ def test_inductor_sweep_at_1_mhz(corpus):
 # ---------------------------------------------------------------- bad input
 
 
-def _one_port_net():
-    return _net(FREQ, _rlc(FREQ).reshape(-1, 1, 1))
+def _one_port():
+    """Frequency (81,) [Hz] and Z (81, 1, 1) [ohm] of a series R-L-C."""
+    return _arrays(FREQ, _rlc(FREQ).reshape(-1, 1, 1))
 
 
 @pytest.mark.parametrize("call, match", [
@@ -315,26 +315,37 @@ def _one_port_net():
     (lambda: two_port(-FREQ, _pair(FREQ)), r"`frequency` must be positive frequencies"),
     (lambda: two_port(FREQ, np.full((81, 2, 2), np.nan)),
      r"`z` must be finite \(S = 1 somewhere gives an infinite Z\); got .* at 5e\+06 Hz"),
-    (lambda: one_port(_one_port_net(), port=1), r"`port` must be a port index from 0 to 0"),
-    (lambda: one_port(_one_port_net(), port=True), r"`port` must be a port index"),
-    (lambda: one_port("coil.s1p"), r"`data` must be a Measurement or an skrf.Network"),
-    (lambda: one_port(SimpleNamespace(f=FREQ, z=np.ones((3, 1, 1)))),
-     r"`data.z` must have shape \(F, N, N\) with F = 81, one matrix per frequency; got "
+    (lambda: one_port(*_one_port(), port=1), r"`port` must be a port index from 0 to 0"),
+    (lambda: one_port(*_one_port(), port=True), r"`port` must be a port index"),
+    (lambda: one_port(FREQ, np.ones((3, 1, 1))),
+     r"`z` must have shape \(F, N, N\) with F = 81, one matrix per frequency; got "
      r"shape \(3, 1, 1\)"),
-    (lambda: one_port(SimpleNamespace(f=FREQ[::-1], z=np.ones((81, 1, 1)))),
-     r"`data.f` must be strictly increasing"),
-    (lambda: one_port(SimpleNamespace(f=FREQ, z=np.full((81, 1, 1), np.inf))),
-     r"`data.z` must be finite"),
-    (lambda: series_resonance_fit(_one_port_net(), window=(6e6, 6.01e6)),
+    (lambda: one_port(FREQ, _rlc(FREQ)),
+     r"`z` must have shape \(F, N, N\) with F = 81, .*; got shape \(81,\)"),
+    (lambda: one_port(FREQ[::-1], np.ones((81, 1, 1))),
+     r"`frequency` must be strictly increasing"),
+    (lambda: one_port(FREQ, np.full((81, 1, 1), np.inf)),
+     r"`z` must be finite \(S = 1 somewhere gives an infinite Z\); got .* at 5e\+06 Hz"),
+    (lambda: series_resonance_fit(FREQ.reshape(1, -1), _rlc(FREQ).reshape(-1, 1, 1)),
+     r"`frequency` must have shape \(F,\); got shape \(1, 81\)"),
+    (lambda: series_resonance_fit(FREQ, np.ones((81, 1, 2))),
+     r"`z` must have shape \(F, N, N\) with F = 81, .*; got shape \(81, 1, 2\)"),
+    (lambda: series_resonance_fit(FREQ, _pair(FREQ), port=2),
+     r"`port` must be a port index from 0 to 1; got 2"),
+    (lambda: series_resonance(-FREQ, _rlc(FREQ).reshape(-1, 1, 1)),
+     r"`frequency` must be positive frequencies"),
+    (lambda: series_resonance(FREQ, _pair(FREQ), port=-1),
+     r"`port` must be a port index from 0 to 1; got -1"),
+    (lambda: series_resonance_fit(*_one_port(), window=(6e6, 6.01e6)),
      r"`window` must contain at least 2 frequency points; got 1"),
-    (lambda: series_resonance_fit(_one_port_net(), window=(7e6, 6e6)),
+    (lambda: series_resonance_fit(*_one_port(), window=(7e6, 6e6)),
      r"`window` must be \(f_low, f_high\) with f_low < f_high"),
-    (lambda: series_resonance_fit(_one_port_net(), window=-0.1),
+    (lambda: series_resonance_fit(*_one_port(), window=-0.1),
      r"`window` must be a positive"),
-    (lambda: series_resonance_fit(_net(FREQ, (1 + 1j * FREQ).reshape(-1, 1, 1)), window=0.1),
+    (lambda: series_resonance_fit(*_arrays(FREQ, (1 + 1j * FREQ).reshape(-1, 1, 1)), window=0.1),
      r"`window` must be None or a band"),
-    (lambda: series_resonance_fit(_net(FREQ, (1 + 1j * FREQ).reshape(-1, 1, 1))),
-     r"`data` must have a series capacitance"),
+    (lambda: series_resonance_fit(*_arrays(FREQ, (1 + 1j * FREQ).reshape(-1, 1, 1))),
+     r"`z` must have a series capacitance \(1/C > 0\) in the band"),
     (lambda: two_port(*_arrays(FREQ, _pair(FREQ)), capacitance=1e-9),
      r"`capacitance` must be None, 'none', 'auto', 'fit' or a pair"),
     (lambda: two_port(*_arrays(FREQ, _pair(FREQ)), capacitance="948 pF"),
@@ -348,22 +359,23 @@ def _one_port_net():
     (lambda: two_port(*_arrays(FREQ, _pair(FREQ)), capacitance=(None, "fit")),
      r"`capacitance\[1\]` must be 'fit' only at a port with a series resonance .* got "
      r"port 2, which has none in 5e\+06-9e\+06 Hz"),
-    (lambda: one_port(_net(FREQ, _pair(FREQ)), capacitance="fit"),
+    (lambda: one_port(FREQ, _pair(FREQ), capacitance="fit"),
      r"`capacitance` must be 'fit' only at a port with a series resonance"),
     (lambda: two_port(*_arrays(FREQ, _pair(FREQ)), capacitance="fit", fit_near=-1.0),
      r"`fit_near` must be a positive frequency"),
-    (lambda: series_resonance(_one_port_net(), tolerance=0),
+    (lambda: series_resonance(*_one_port(), tolerance=0),
      r"`tolerance` must be a positive dimensionless"),
-    (lambda: series_resonance(_one_port_net(), window=(7e6, 6e6)),
+    (lambda: series_resonance(*_one_port(), window=(7e6, 6e6)),
      r"`window` must be \(f_low, f_high\) with f_low < f_high"),
     (lambda: zero_crossings(FREQ, FREQ, direction="up"),
      r"`direction` must be one of 'both', 'rising', 'falling'; got 'up'"),
-    (lambda: at_frequency(_one_port_net(), 6.78e6), r"`result` must be a OnePortResult"),
-    (lambda: at_frequency(one_port(_one_port_net()), 13.56e6),
+    (lambda: at_frequency(_net(FREQ, _rlc(FREQ).reshape(-1, 1, 1)), 6.78e6),
+     r"`result` must be a OnePortResult or TwoPortResult; got Network"),
+    (lambda: at_frequency(one_port(*_one_port()), 13.56e6),
      r"`frequency` must be inside the measured band"),
-    (lambda: at_frequency(one_port(_one_port_net()), window=2, degree=2),
+    (lambda: at_frequency(one_port(*_one_port()), window=2, degree=2),
      r"`window` must be a whole number of at least 3"),
-    (lambda: at_frequency(one_port(_one_port_net()), window=500),
+    (lambda: at_frequency(one_port(*_one_port()), window=500),
      r"`window` must be at most the number of points, 81"),
 ])
 def test_bad_input_raises(call, match):

@@ -96,8 +96,7 @@ def test_spectra_figure_skips_one_ports():
     from wptskin.measure.extract import one_port, two_port
 
     files = [SimpleNamespace(path="a.s2p", result=two_port(F, pair())),
-             SimpleNamespace(path="b.s1p", result=one_port(SimpleNamespace(
-                 f=F, z=pair()[:, :1, :1])))]
+             SimpleNamespace(path="b.s1p", result=one_port(F, pair()[:, :1, :1]))]
     fig = spectra_figure(files)
     eta, k = fig.axes
     assert len(eta.get_lines()) == 1 and eta.get_lines()[0].get_label() == "a"

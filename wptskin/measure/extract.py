@@ -21,12 +21,10 @@ ports R11 R22 - R21^2 <= 0, so that chi is undefined, or a measured Z whose Herm
 is not positive definite, or a Rollett factor K <= 1) are masked: the efficiency and
 load there are NaN and the frequencies are listed, never turned into numbers.
 
-:func:`two_port` takes arrays, frequency (F,) [Hz] and z (F, 2, 2) [ohm]; a measurement
-``m`` (:func:`~wptskin.iotools.read_touchstone`) is passed as
-``two_port(m.frequency, m.network.z)``. :func:`one_port` takes a
-:class:`~wptskin.iotools.touchstone.Measurement` or anything with scikit-rf's ``f`` [Hz]
-and ``z`` (F, N, N) [ohm] attributes, such as an ``skrf.Network``; skrf itself is never
-imported here.
+:func:`one_port` and :func:`two_port` take arrays, frequency (F,) [Hz] and z (F, N, N)
+(F, 2, 2 for :func:`two_port`) [ohm]; a measurement ``m``
+(:func:`~wptskin.iotools.read_touchstone`) is passed as
+``two_port(m.frequency, m.network.z)``.
 
 Examples
 --------
@@ -55,7 +53,6 @@ from wptskin.measure.impedance_data import (
     effective_one_port,
     first_zero_crossing,
     impedance_arrays,
-    network_arrays,
     quality_factor,
 )
 from wptskin.measure.resonance import CAPACITANCE_WORDS, capacitance_setting, series_capacitance
@@ -75,14 +72,18 @@ DESIGN_FREQUENCY = 6.78e6
 # ------------------------------------------------------------------ one port
 
 
-def one_port(data, port: int = 0, *, capacitance=None, window=0.1,
+def one_port(frequency, z, port: int = 0, *, capacitance=None, window=0.1,
              fit_near=None) -> OnePortResult:
     r"""L, R and Q versus frequency at one port.
 
     Parameters
     ----------
-    data : Measurement or skrf.Network
-        The measurement (any number of ports; the others are open-circuited, as in Z).
+    frequency : array_like, shape (F,)
+        Strictly increasing positive frequencies [Hz].
+    z : array_like, shape (F, N, N), complex
+        The impedance matrix at each frequency [ohm] (scikit-rf's axis order; any number
+        of ports, the others open-circuited, as in Z); for a measurement ``m``
+        (:func:`~wptskin.iotools.read_touchstone`), ``m.network.z``.
     port : int, optional
         The 0-based port (default 0).
     capacitance : None, "none", "auto", "fit" or float, optional
@@ -104,8 +105,9 @@ def one_port(data, port: int = 0, *, capacitance=None, window=0.1,
     Raises
     ------
     InputError
-        If ``data`` is not a network, has non-finite Z, ``port`` is not one of its
-        ports, or ``capacitance`` is invalid (see :func:`two_port`).
+        If ``frequency`` is not strictly increasing positive frequencies of shape (F,),
+        ``z`` is not finite of shape (F, N, N), ``port`` is not one of its ports, or
+        ``capacitance`` is invalid (see :func:`two_port`).
 
     Notes
     -----
@@ -117,14 +119,13 @@ def one_port(data, port: int = 0, *, capacitance=None, window=0.1,
     Examples
     --------
     >>> import numpy as np
-    >>> from types import SimpleNamespace
     >>> f = np.array([1e6, 2e6])
     >>> z = (0.1 + 2j * np.pi * f * 2.8e-6).reshape(-1, 1, 1)
-    >>> res = one_port(SimpleNamespace(f=f, z=z))
+    >>> res = one_port(f, z)
     >>> [round(float(x) * 1e6, 12) for x in res.inductance]
     [2.8, 2.8]
     """
-    raw = effective_one_port(*network_arrays(data), port)
+    raw = effective_one_port(frequency, z, port)
     setting = capacitance_setting(capacitance, "capacitance")
     if setting is None:
         return raw

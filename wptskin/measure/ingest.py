@@ -125,11 +125,12 @@ def ingest(paths, frequency=extract.DESIGN_FREQUENCY, window: int = 11,
         settings = _capacitances(sidecar, n, override, str(path))
         with warnings.catch_warnings(record=True) as caught:
             warnings.simplefilter("always", WptskinWarning)
+            arrays = measurement.frequency, measurement.network.z
             try:
-                result = (extract.one_port(measurement, capacitance=settings[0],
+                result = (extract.one_port(*arrays, capacitance=settings[0],
                                            fit_near=frequency) if n == 1
-                          else extract.two_port(measurement.frequency, measurement.network.z,
-                                                capacitance=settings, fit_near=frequency))
+                          else extract.two_port(*arrays, capacitance=settings,
+                                                fit_near=frequency))
             except InputError as err:
                 raise InputError(err.message, path=str(path)) from err
         for w in caught:  # other warnings go on as they came

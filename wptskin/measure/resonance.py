@@ -10,21 +10,19 @@ through zero, a series R-L-C describing it), and :func:`capacitance_setting` and
 :func:`~wptskin.measure.extract.two_port` take out of L and Q, with the note
 (:func:`inductance_note`) saying which L a result holds.
 
-The fits take a :class:`~wptskin.iotools.touchstone.Measurement`, anything with
-scikit-rf's ``f`` [Hz] and ``z`` (F, N, N) [ohm] (see
-:func:`~wptskin.measure.impedance_data.network_arrays`), or a one-port result.
+The fits take arrays, frequency (F,) [Hz] and z (F, N, N) [ohm], and a port; a
+measurement ``m`` (:func:`~wptskin.iotools.read_touchstone`) is passed as
+``series_resonance(m.frequency, m.network.z, port)``.
 
 Examples
 --------
-A series R-L-C one-port (1 uH, 550 pF, 0.5 ohm) given as a minimal network-like object:
+A series R-L-C one-port (1 uH, 550 pF, 0.5 ohm):
 
 >>> import numpy as np
->>> from types import SimpleNamespace
 >>> f = np.linspace(5e6, 8e6, 31)
 >>> w = 2 * np.pi * f
 >>> z = 0.5 + 1j * (w * 1e-6 - 1 / (w * 550e-12))
->>> net = SimpleNamespace(f=f, z=z.reshape(-1, 1, 1))
->>> fit = series_resonance_fit(net)
+>>> fit = series_resonance_fit(f, z.reshape(-1, 1, 1))
 >>> round(fit.inductance * 1e6, 9), round(fit.capacitance * 1e12, 6), round(fit.resistance, 9)
 (1.0, 550.0, 0.5)
 """
@@ -37,7 +35,7 @@ import numpy as np
 
 from wptskin import _validate
 from wptskin.errors import InputError, WptskinWarning
-from wptskin.measure.impedance_data import effective_one_port, network_arrays, zero_crossings
+from wptskin.measure.impedance_data import effective_one_port, zero_crossings
 from wptskin.measure.results import EFFECTIVE_INDUCTANCE, OnePortResult, SeriesResonanceFit
 
 __all__ = ["series_resonance_fit", "series_resonance", "capacitance_setting",
@@ -92,16 +90,19 @@ def inductance_note(capacitance: float | None, fitted: bool = True,
     return (f"coil L, series C of {text} fitted out" if fitted else
             f"coil L, series C of {text} (given) taken out")
 
-def series_resonance_fit(data, port: int = 0, window=None) -> SeriesResonanceFit:
+def series_resonance_fit(frequency, z, port: int = 0, window=None) -> SeriesResonanceFit:
     r"""Fit a series R-L-C, Z = R + j(omega L - 1/(omega C)), to one port.
 
     Parameters
     ----------
-    data : Measurement, skrf.Network or OnePortResult
-        The measurement (or a one-port result from
-        :func:`~wptskin.measure.extract.one_port`).
+    frequency : array_like, shape (F,)
+        Strictly increasing positive frequencies [Hz].
+    z : array_like, shape (F, N, N), complex
+        The impedance matrix at each frequency [ohm] (scikit-rf's axis order; the other
+        ports open-circuited, as in Z); for a measurement ``m``
+        (:func:`~wptskin.iotools.read_touchstone`), ``m.network.z``.
     port : int, optional
-        The 0-based port (default 0); ignored for a ``OnePortResult``.
+        The 0-based port (default 0).
     window : None, float or (float, float), optional
         The points used: None for the whole band (default); a float w > 0 for the points
         within f0 (1 - w) <= f <= f0 (1 + w) around the first zero crossing f0 of Im Z;
@@ -116,8 +117,10 @@ def series_resonance_fit(data, port: int = 0, window=None) -> SeriesResonanceFit
     Raises
     ------
     InputError
-        If ``window`` is invalid, leaves fewer than 2 points, or is relative while Im Z
-        does not cross zero; if the fit gives a non-positive 1/C.
+        If the arrays are invalid (see
+        :func:`~wptskin.measure.impedance_data.impedance_arrays`) or ``port`` is not one
+        of the ports; if ``window`` is invalid, leaves fewer than 2 points, or is relative
+        while Im Z does not cross zero; if the fit gives a non-positive 1/C.
 
     Notes
     -----
@@ -127,8 +130,7 @@ def series_resonance_fit(data, port: int = 0, window=None) -> SeriesResonanceFit
     variance is s^2 = SSR / (n - p) and the covariance s^2 (A^T A)^{-1}; the error of C is
     propagated as sigma_C = sigma_D / D^2.
     """
-    res = (data if isinstance(data, OnePortResult) else
-           effective_one_port(*network_arrays(data), port))
+    res = effective_one_port(frequency, z, port)
     freq, z = res.frequency, res.impedance
     if window is None:
         use = np.ones(freq.size, dtype=bool)
@@ -155,7 +157,7 @@ def series_resonance_fit(data, port: int = 0, window=None) -> SeriesResonanceFit
     coef, *_ = np.linalg.lstsq(a / scale, zz.imag, rcond=None)
     l_hat, d_hat = coef / scale
     if not d_hat > 0:
-        raise InputError(f"`data` must have a series capacitance (1/C > 0) in the band; "
+        raise InputError(f"`z` must have a series capacitance (1/C > 0) in the band; "
                          f"the fit gives 1/C = {d_hat:.6g} 1/F.")
     fit = r_hat + 1j * (omega * l_hat - d_hat / omega)
     if n > 2:
@@ -179,17 +181,19 @@ def _rms(values) -> float:
     return float(np.sqrt(np.mean(np.abs(values)**2)))
 
 
-def series_resonance(data, port: int = 0, window=0.1,
+def series_resonance(frequency, z, port: int = 0, window=0.1,
                      tolerance: float = SERIES_FIT_TOLERANCE) -> SeriesResonanceFit | None:
     r"""The port's series resonance, if it has one: a coil tuned by a series capacitor.
 
     Parameters
     ----------
-    data : Measurement, skrf.Network or OnePortResult
-        The measurement (or a one-port result from
-        :func:`~wptskin.measure.extract.one_port`).
+    frequency : array_like, shape (F,)
+        Strictly increasing positive frequencies [Hz].
+    z : array_like, shape (F, N, N), complex
+        The impedance matrix at each frequency [ohm], as for
+        :func:`series_resonance_fit`.
     port : int, optional
-        The 0-based port (default 0); ignored for a ``OnePortResult``.
+        The 0-based port (default 0).
     window : float or (float, float), optional
         A float w > 0: each rising zero crossing f_r of Im Z in the measured band is
         tried with a series R-L-C fitted over f_r (1 - w) <= f <= f_r (1 + w) (default
@@ -209,7 +213,9 @@ def series_resonance(data, port: int = 0, window=0.1,
     Raises
     ------
     InputError
-        If ``window`` or ``tolerance`` is invalid.
+        If the arrays are invalid (see
+        :func:`~wptskin.measure.impedance_data.impedance_arrays`), ``port`` is not one of
+        the ports, or ``window`` or ``tolerance`` is invalid.
 
     Notes
     -----
@@ -224,19 +230,17 @@ def series_resonance(data, port: int = 0, window=0.1,
     Examples
     --------
     >>> import numpy as np
-    >>> from types import SimpleNamespace
     >>> f = np.linspace(1e6, 15e6, 281)
     >>> w = 2 * np.pi * f
     >>> coil = 0.5 + 1j * w * 3e-6                        # no capacitor: no resonance
-    >>> series_resonance(SimpleNamespace(f=f, z=coil.reshape(-1, 1, 1))) is None
+    >>> series_resonance(f, coil.reshape(-1, 1, 1)) is None
     True
     >>> tuned = coil - 1j / (w * 100e-12)                 # 3 uH with 100 pF: 9.19 MHz
-    >>> fit = series_resonance(SimpleNamespace(f=f, z=tuned.reshape(-1, 1, 1)))
+    >>> fit = series_resonance(f, tuned.reshape(-1, 1, 1))
     >>> round(fit.capacitance * 1e12, 9), round(fit.resonance / 1e6, 3)
     (100.0, 9.189)
     """
-    res = (data if isinstance(data, OnePortResult) else
-           effective_one_port(*network_arrays(data), port))
+    res = effective_one_port(frequency, z, port)
     tol = _validate.positive(tolerance, "tolerance", "dimensionless")
     freq, x = res.frequency, res.impedance.imag
     rising = zero_crossings(freq, x, "rising")
@@ -251,13 +255,18 @@ def series_resonance(data, port: int = 0, window=0.1,
         if np.count_nonzero(use) < 4:  # 3 parameters: no residual to judge with fewer
             continue
         try:
-            fit = series_resonance_fit(res, window=(lo, hi))
+            fit = series_resonance_fit(*_arrays(res), window=(lo, hi))
         except InputError:  # 1/C <= 0: not a series capacitor
             continue
         if fit.inductance > 0 and lo <= fit.resonance <= hi and (
                 fit.residual <= tol * _rms(x[use])):
             return fit
     return None
+
+
+def _arrays(res: OnePortResult) -> tuple[np.ndarray, np.ndarray]:
+    """A one-port result's frequency (F,) [Hz] and its Z as z (F, 1, 1) [ohm]."""
+    return res.frequency, res.impedance.reshape(-1, 1, 1)
 
 
 def _band(window) -> tuple[float, float]:
@@ -343,7 +352,7 @@ def series_capacitance(setting, res: OnePortResult, window, name: str,
     """
     if not isinstance(setting, str):
         return setting, None, inductance_note(setting, fitted=False)
-    fit = series_resonance(res, window=window)
+    fit = series_resonance(*_arrays(res), window=window)
     forced = False
     if fit is None and setting == "fit":
         band = window
@@ -359,7 +368,7 @@ def series_capacitance(setting, res: OnePortResult, window, name: str,
                 f"f_high) [Hz] or `fit_near` a frequency to fit one anyway; got port "
                 f"{res.port + 1}, which has none in {res.frequency[0]:g}-"
                 f"{res.frequency[-1]:g} Hz.")
-        fit = series_resonance_fit(res, window=band)
+        fit = series_resonance_fit(*_arrays(res), window=band)
         forced = _warn_if_contradicted(fit, res)
     if fit is None:
         return None, None, EFFECTIVE_INDUCTANCE
