@@ -59,8 +59,8 @@ print("file header:", measurement.comments[0])
 # its standard error, and the rms residual of every element before and after.
 
 link = Link.from_design(design)
-fit = fit_calibration(link, measurement, tags.ports, capacitors=tags.capacitors,
-                      source=path.name)
+fit = fit_calibration(link, measurement.frequency, measurement.network.z, tags.ports,
+                      capacitors=tags.capacitors, source=path.name)
 print("\n".join(fit.notes))
 
 # %%

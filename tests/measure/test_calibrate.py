@@ -1,7 +1,6 @@
 """Calibration fits recover known perturbations from noisy synthetic measurements."""
 
 import dataclasses
-from types import SimpleNamespace
 
 import numpy as np
 import pytest
@@ -41,14 +40,14 @@ def perturbed(link):
 
 
 def measured(model_link, ports, seed=7):
-    z = with_vna_noise(F, port_impedance(model_link, F, ports), NOISE, seed)
-    return SimpleNamespace(f=F, z=z)
+    """The model's port matrix Z (F, P, P) [ohm] at F through VNA noise."""
+    return with_vna_noise(F, port_impedance(model_link, F, ports), NOISE, seed)
 
 
 @pytest.mark.parametrize("ports", [["tx", "unit 1"], ["drive", "unit 1"]])
 def test_fit_recovers_resistance_coupling_and_capacitance(link, ports):
     truth_link, truth = perturbed(link)
-    fit = fit_calibration(link, measured(truth_link, ports), ports)
+    fit = fit_calibration(link, F, measured(truth_link, ports), ports)
     assert set(fit.values) == set(truth)
     for name, value in truth.items():
         # the errors are those of the noise; 5 sigma, and the recovery must be close in
@@ -71,7 +70,7 @@ def test_distance_offset_recovers_the_true_gap(link):
     design = link.design
     far = Link.from_design(dataclasses.replace(design, tx_rx_distance=0.012))
     ports = ["tx", "unit 2"]
-    fit = fit_calibration(link, measured(far, ports), ports, ["distance_offset"])
+    fit = fit_calibration(link, F, measured(far, ports), ports, ["distance_offset"])
     # 2 mm further, found to 10 um (noise 1e-4 on S)
     assert fit.values["distance offset"] == pytest.approx(0.002, abs=1e-5)
     assert fit.design.tx_rx_distance == pytest.approx(0.012, abs=1e-5)
@@ -87,7 +86,7 @@ def test_distance_shift_moves_rx_along_its_axis_away_from_the_tx(link):
 
 def test_one_port_fit(link):
     truth_link, truth = perturbed(link)
-    fit = fit_calibration(link, measured(truth_link, ["unit 1"]), ["unit 1"],
+    fit = fit_calibration(link, F, measured(truth_link, ["unit 1"]), ["unit 1"],
                           ["extra_resistance", "capacitance"])
     assert set(fit.values) == {"R_RX extra", "C_RX"}
     assert fit.values["R_RX extra"] == pytest.approx(truth["R_RX extra"], rel=0.02, abs=0)
@@ -100,19 +99,23 @@ def test_one_port_fit(link):
     ({"ports": ["tx", "unit 7"]}, r"`ports` must be distinct names"),
     ({"band": (7e6, 6e6)}, r"`band` must be \(low, high\)"),
     ({"band": (6.78e6, 6.8e6)}, "must have more points in the band"),
+    ({"frequency": F[::-1]}, r"`frequency` must be strictly increasing"),
+    ({"frequency": F[:100]}, r"`z` must have shape \(F, N, N\) with F = 100"),
+    ({"z": np.ones((F.size, 2, 1))}, r"`z` must have shape \(F, N, N\) with F = 101, one "
+     r"matrix per frequency; got shape \(101, 2, 1\)"),
+    ({"z": np.full((F.size, 2, 2), np.inf)}, r"`z` must be finite"),
 ])
 def test_bad_requests(link, kwargs, match):
-    meas = measured(link, ["tx", "unit 1"])
-    args = {"ports": ["tx", "unit 1"], **kwargs}
+    args = {"frequency": F, "z": measured(link, ["tx", "unit 1"]), "ports": ["tx", "unit 1"],
+            **kwargs}
     with pytest.raises(InputError, match=match):
-        fit_calibration(link, meas, **args)
+        fit_calibration(link, **args)
 
 
 def test_bare_drive_ports_show_only_the_tx_capacitor(link):
     ports = ["drive", "unit 1"]
     z = port_impedance(link, F, ports, capacitors=False)
-    fit = fit_calibration(link, SimpleNamespace(f=F, z=z), ports, ["capacitance"],
-                          capacitors=False)
+    fit = fit_calibration(link, F, z, ports, ["capacitance"], capacitors=False)
     assert set(fit.values) == {"C_TX"}
     # noise-free data of the model itself: the fit stays at the model's value
     assert fit.values["C_TX"] == pytest.approx(fit.initial["C_TX"], rel=1e-9, abs=0)
@@ -121,7 +124,7 @@ def test_bare_drive_ports_show_only_the_tx_capacitor(link):
 def test_nothing_to_fit_is_an_error(link):
     meas = measured(link, ["tx", "unit 1"])
     with pytest.raises(InputError, match="must free at least one parameter"):
-        fit_calibration(link, meas, ["tx", "unit 1"], ["capacitance"], capacitors=False)
+        fit_calibration(link, F, meas, ["tx", "unit 1"], ["capacitance"], capacitors=False)
 
 
 FIT_BLOCK = """
@@ -137,7 +140,7 @@ band = ["6 MHz", "7.5 MHz"]
 def fitted_file(tmp_path, link, kanada_path):
     truth_link, _ = perturbed(link)
     ports = ["drive", "unit 1"]
-    write_touchstone(tmp_path / "bench.s2p", F, measured(truth_link, ports).z)
+    write_touchstone(tmp_path / "bench.s2p", F, measured(truth_link, ports))
     path = tmp_path / "design.toml"
     path.write_text(kanada_path.read_text() + FIT_BLOCK)
     return path
@@ -207,9 +210,8 @@ def test_fit_finds_what_the_motors_do_as_the_eddy_solver_does(root):
     # The synthetic file was written with the design's own (exact) proximity model, so
     # the model fitted is the same design without the motors: the fitted R is theirs.
     fitted = dataclasses.replace(design, metal=())
-    fit = fit_calibration(Link.from_design(fitted),
-                          read_touchstone(root / "measurements" / "synthetic"
-                                          / "distance_1.0cm_units.s2p"),
+    m = read_touchstone(root / "measurements" / "synthetic" / "distance_1.0cm_units.s2p")
+    fit = fit_calibration(Link.from_design(fitted), m.frequency, m.network.z,
                           ["drive", "unit 1"], ["extra_resistance", "coupling_scale",
                                                 "capacitance", "series_inductance"])
     v = fit.values

@@ -7,7 +7,6 @@ would fail them.
 """
 
 import dataclasses
-from types import SimpleNamespace
 
 import numpy as np
 import pytest
@@ -210,15 +209,15 @@ FREQ = np.linspace(5.5e6, 8.0e6, 41)
 
 
 def _measured(link, ports, seed=3):
-    z = with_vna_noise(FREQ, port_impedance(link, FREQ, ports), 1e-4, seed)
-    return SimpleNamespace(f=FREQ, z=z)
+    """The link's port matrix Z (F, P, P) [ohm] at FREQ through VNA noise."""
+    return with_vna_noise(FREQ, port_impedance(link, FREQ, ports), 1e-4, seed)
 
 
 @pytest.mark.parametrize("group, truth", [("tx.pitch", 4e-3), ("layout.lateral_offset", 8e-3)])
 def test_geometry_fit_recovers_the_true_geometry(kanada, group, truth):
     real = Link.from_design(with_geometry(kanada, {group: truth}))
     ports = ["tx", "unit 1"]
-    fit = fit_calibration(Link.from_design(kanada), _measured(real, ports), ports,
+    fit = fit_calibration(Link.from_design(kanada), FREQ, _measured(real, ports), ports,
                           [group, "extra_resistance"])
     # noise 1e-4 on S: recovered to 5 standard errors and to 0.5 % absolutely
     assert abs(fit.values[group] - truth) < 5 * fit.errors[group]
@@ -234,7 +233,7 @@ def test_series_inductance_fit_recovers_a_lead(kanada):
     real = Link.from_design(dataclasses.replace(kanada, calibration={
         "rx": Calibration(series_inductance=80e-9)}))
     ports = ["tx", "unit 1"]
-    fit = fit_calibration(Link.from_design(kanada), _measured(real, ports), ports,
+    fit = fit_calibration(Link.from_design(kanada), FREQ, _measured(real, ports), ports,
                           ["series_inductance"])
     assert fit.values["L_RX series"] == pytest.approx(80e-9, rel=1e-2, abs=0)
     assert fit.values["L_TX series"] == pytest.approx(0.0, abs=2e-9)
@@ -246,8 +245,8 @@ def test_a_touchstone_fit_of_the_pitch_supersedes_the_measured_inductance(kanada
     # term L_measured - L_model(pitch) would cancel the pitch's effect on L_TX
     design = with_targets(kanada, tx=3.0e-6)
     ports = ["tx", "unit 1"]
-    fit = fit_calibration(Link.from_design(design), _measured(Link.from_design(kanada),
-                                                              ports), ports, ["tx.pitch"])
+    fit = fit_calibration(Link.from_design(design), FREQ,
+                          _measured(Link.from_design(kanada), ports), ports, ["tx.pitch"])
     assert fit.design.calibration["tx"].inductance is None
     assert fit.values["tx.pitch"] == pytest.approx(3e-3, rel=2e-3, abs=0)
 
@@ -264,7 +263,8 @@ def test_a_touchstone_fit_of_the_pitch_supersedes_the_measured_inductance(kanada
 def test_bad_fit_groups(kanada, kwargs, match):
     link = Link.from_design(kanada)
     with pytest.raises(InputError, match=match):
-        fit_calibration(link, _measured(link, ["tx", "unit 1"]), ["tx", "unit 1"], **kwargs)
+        fit_calibration(link, FREQ, _measured(link, ["tx", "unit 1"]), ["tx", "unit 1"],
+                        **kwargs)
 
 
 def test_geometry_is_not_fitted_through_metal_or_a_bent_link_without_rebuild(kanada):
@@ -273,10 +273,10 @@ def test_geometry_is_not_fitted_through_metal_or_a_bent_link_without_rebuild(kan
     metal = Link.from_design(kanada, bodies=kanada.bodies("motors"))
     with pytest.raises(InputError, match=r"must not fit the geometry \(tx.pitch\) of a model "
                                          "with metal"):
-        fit_calibration(metal, meas, ports, ["tx.pitch"])
+        fit_calibration(metal, FREQ, meas, ports, ["tx.pitch"])
     bent = Link.from_design(kanada, c_bend(kanada))
     with pytest.raises(InputError, match=r"`rebuild` must be given"):
-        fit_calibration(bent, meas, ports, ["rx.pitch"])
+        fit_calibration(bent, FREQ, meas, ports, ["rx.pitch"])
 
 
 @pytest.mark.parametrize("design_change, groups, match", [
@@ -391,7 +391,7 @@ def test_cli_calibrate_fits_geometry_to_a_file(tmp_path, kanada, capsys, kanada_
 
     real = Link.from_design(with_geometry(kanada, {"tx.pitch": 4e-3}))
     ports = ["tx", "unit 1"]
-    write_touchstone(tmp_path / "bench.s2p", FREQ, _measured(real, ports).z)
+    write_touchstone(tmp_path / "bench.s2p", FREQ, _measured(real, ports))
     assert main(["calibrate", str(kanada_path), str(tmp_path / "bench.s2p"), "--ports", *ports,
                  "--fit", "tx.pitch,extra_resistance", "--json"]) == 0
     import json

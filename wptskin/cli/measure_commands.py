@@ -81,8 +81,8 @@ def run_calibrate(args) -> dict:
     models = {"model": port_impedance(link, freq, ports, capacitors)}
     groups = args.fit or "extra_resistance,coupling_scale,capacitance"
     if groups != "none":
-        fit = fit_calibration(link, measurement, ports, groups.split(","), capacitors,
-                              band, source=name)
+        fit = fit_calibration(link, freq, measurement.network.z, ports, groups.split(","),
+                              capacitors, band, source=name)
         lines += [f"  {n}" for n in fit.notes]
         shown = {fit.link.names[i] for i in (*port_indices(fit.link, ports),
                                              *fit.link.indices("tx"))}

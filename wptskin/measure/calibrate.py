@@ -59,7 +59,7 @@ from wptskin.errors import InputError
 from wptskin.link import Link
 from wptskin.measure.extract import at_frequency, two_port
 from wptskin.measure.geometry_fit import TargetFit, fit_targets, pitch_bounds, with_geometry
-from wptskin.measure.impedance_data import network_arrays
+from wptskin.measure.impedance_data import impedance_arrays
 from wptskin.measure.ports import port_impedance, port_indices
 from wptskin.units import format_quantity
 
@@ -327,9 +327,9 @@ def _rms_residuals(model, measured) -> dict:
             for i, j in _elements(n)}
 
 
-def fit_calibration(link: Link, measurement, ports, parameters=("extra_resistance",
+def fit_calibration(link: Link, frequency, z, ports, parameters=("extra_resistance",
                     "coupling_scale", "capacitance"), capacitors: bool = True, band=None,
-                    source: str | None = None, model_notes=(), rebuild=None
+                    source: str = "measurement", model_notes=(), rebuild=None
                     ) -> CalibrationFit:
     """Fit terms added to the model, or its geometry, to a measurement.
 
@@ -338,8 +338,11 @@ def fit_calibration(link: Link, measurement, ports, parameters=("extra_resistanc
     link : Link
         The model (a design's link: straight, bent or near metal) whose parameters are
         fitted.
-    measurement : Measurement or skrf.Network
-        The measured port matrix (``f`` [Hz], ``z`` (F, P, P) [ohm]).
+    frequency : array_like, shape (F,)
+        The measured frequencies [Hz], strictly increasing and positive.
+    z : array_like, shape (F, P, P), complex
+        The measured port matrix at each frequency [ohm] (scikit-rf's axis order); for a
+        measurement ``m`` (:func:`~wptskin.iotools.read_touchstone`), ``m.network.z``.
     ports : sequence of str
         The coils on the measurement's ports, in order ("tx", "drive", unit names).
     parameters : sequence of str, optional
@@ -351,8 +354,8 @@ def fit_calibration(link: Link, measurement, ports, parameters=("extra_resistanc
     band : (float, float), optional
         Frequencies fitted [Hz]; default 0.8-1.2 times the design frequency.
     source : str, optional
-        The measurement's name for the calibration notes (default: the Measurement's
-        path or "measurement").
+        The measurement's name for the calibration notes (default "measurement";
+        ``wptskin calibrate`` and :func:`calibrated_design` give the file's name).
     model_notes : sequence of str, optional
         What ``link`` was built for, shown first in the fit's notes: for a measurement
         with a sidecar, ``link`` should be the model of its conditions,
@@ -371,18 +374,18 @@ def fit_calibration(link: Link, measurement, ports, parameters=("extra_resistanc
     Raises
     ------
     InputError
-        For unknown or removed parameter groups or ports, a port count that differs from
-        the measurement's, more than one group of the mutual inductance, geometry of a
-        model with metal, or too few points.
+        For invalid arrays (see
+        :func:`~wptskin.measure.impedance_data.impedance_arrays`), unknown or removed
+        parameter groups or ports, a port count that differs from the measurement's, more
+        than one group of the mutual inductance, geometry of a model with metal, or too
+        few points.
     """
     params = list(check_fit_parameters(parameters))
-    freq, z = network_arrays(measurement, "measurement")
+    freq, z = impedance_arrays(frequency, z)
     ports = [ports] if isinstance(ports, str) else list(ports)
     if len(ports) != z.shape[1]:
         raise InputError(f"`ports` must name the measurement's {z.shape[1]} port(s); got "
                          f"{ports}.")
-    if source is None:
-        source = os.path.basename(str(getattr(measurement, "path", "") or "measurement"))
     keep = _band(freq, band, link.design.frequency) & np.all(np.isfinite(z), axis=(1, 2))
     model = _Model(link, ports, params, capacitors, f"fitted to {source}", rebuild)
     pairs = _elements(len(ports))
@@ -461,7 +464,8 @@ def calibrated_design(design: Design) -> tuple[Design, CalibrationFit | TargetFi
         return dataclasses.replace(fit.design, fit=None, name=name), fit
     setup = measurement_setup(design, request.measurement, request.ports)
     link, what, notes = measurement_model(design, setup, request.metal)
-    fit = fit_calibration(link, setup.measurement, request.ports, request.parameters,
+    measured = setup.measurement.frequency, setup.measurement.network.z
+    fit = fit_calibration(link, *measured, request.ports, request.parameters,
                           request.capacitors, request.band,
                           source=os.path.basename(request.measurement),
                           model_notes=(what, *notes),

@@ -1,14 +1,13 @@
 r"""Impedance data in: checked arrays, reactance zero crossings, a port's effective L, R, Q.
 
 Impedance data are a frequency (F,) [Hz] and a matrix z (F, N, N) [ohm] in scikit-rf's
-axis order. :func:`impedance_arrays` checks a pair of arrays; :func:`network_arrays` takes
-them from a :class:`~wptskin.iotools.touchstone.Measurement` (from
-:func:`~wptskin.iotools.read_touchstone`) or anything with scikit-rf's ``f`` [Hz] and ``z``
-(F, N, N) [ohm] attributes, such as an ``skrf.Network`` (skrf itself is never imported
-here). :func:`effective_one_port` gives one port's L = Im Z / omega [H], R = Re Z [ohm]
-and Q = Im Z / Re Z with no capacitor taken out (the extraction of
-:mod:`wptskin.measure.extract` and the fits of :mod:`wptskin.measure.resonance` start from
-it), and :func:`zero_crossings` the frequencies where a reactance crosses zero.
+axis order; a measurement ``m`` (:func:`~wptskin.iotools.read_touchstone`) holds them as
+``m.frequency`` and ``m.network.z``. :func:`impedance_arrays` checks a pair of arrays
+with the one message template of the extraction functions. :func:`effective_one_port`
+gives one port's L = Im Z / omega [H], R = Re Z [ohm] and Q = Im Z / Re Z with no
+capacitor taken out (the extraction of :mod:`wptskin.measure.extract` and the fits of
+:mod:`wptskin.measure.resonance` start from it), and :func:`zero_crossings` the
+frequencies where a reactance crosses zero.
 """
 
 from __future__ import annotations
@@ -19,8 +18,8 @@ from wptskin import _validate
 from wptskin.errors import InputError
 from wptskin.measure.results import OnePortResult
 
-__all__ = ["impedance_arrays", "network_arrays", "effective_one_port", "quality_factor",
-           "zero_crossings", "first_zero_crossing"]
+__all__ = ["impedance_arrays", "effective_one_port", "quality_factor", "zero_crossings",
+           "first_zero_crossing"]
 
 
 def impedance_arrays(frequency, z, ports: int | None = None,
@@ -70,38 +69,6 @@ def impedance_arrays(frequency, z, ports: int | None = None,
         raise InputError(f"`{z_name}` must be finite (S = 1 somewhere gives an infinite "
                          f"Z); got {z[bad].tolist()} ohm at {freq[bad]:g} Hz.")
     return freq, z.astype(complex)
-
-
-def network_arrays(data, name: str = "data") -> tuple[np.ndarray, np.ndarray]:
-    """Return frequency (F,) [Hz] and z (F, N, N) [ohm] of a Measurement or Network.
-
-    Parameters
-    ----------
-    data : Measurement or skrf.Network
-        A :class:`~wptskin.iotools.touchstone.Measurement` (its ``network`` is read) or
-        anything with scikit-rf's ``f`` [Hz] and ``z`` (F, N, N) [ohm] attributes.
-    name : str, optional
-        The name of ``data`` in error messages (``data.f``, ``data.z``).
-
-    Returns
-    -------
-    frequency : numpy.ndarray, shape (F,)
-        The frequencies [Hz].
-    z : numpy.ndarray, shape (F, N, N), complex
-        The impedance matrices [ohm], checked as by :func:`impedance_arrays`.
-
-    Raises
-    ------
-    InputError
-        If ``data`` has no ``f`` and ``z``, or they are invalid (see
-        :func:`impedance_arrays`).
-    """
-    net = getattr(data, "network", data)
-    if not (hasattr(net, "f") and hasattr(net, "z")):
-        raise InputError(f"`{name}` must be a Measurement or an skrf.Network (with `f` "
-                         f"[Hz] and `z` [ohm]); got {type(data).__name__}.")
-    return impedance_arrays(np.asarray(net.f, dtype=float).reshape(-1), net.z,
-                            names=(f"{name}.f", f"{name}.z"))
 
 
 def quality_factor(reactance: np.ndarray, resistance: np.ndarray) -> np.ndarray:
