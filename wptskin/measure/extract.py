@@ -48,6 +48,7 @@ import numpy as np
 
 from wptskin import _validate
 from wptskin.circuit import max_efficiency_z
+from wptskin.circuit.tuning import ISM_BANDS
 from wptskin.errors import InputError
 from wptskin.measure.impedance_data import (
     effective_one_port,
@@ -65,8 +66,10 @@ from wptskin.measure.results import (
 
 __all__ = ["one_port", "two_port", "at_frequency", "DESIGN_FREQUENCY"]
 
-#: The design frequency of the skin [Hz] (the 6.78 MHz ISM band).
-DESIGN_FREQUENCY = 6.78e6
+#: The frequency a measurement is read at when none is given [Hz]: the centre of the
+#: 6.78 MHz ISM band (ITU RR 5.138), which resonant skins like the paper's use. Not a
+#: paper constant: a design's own frequency is passed wherever a design is known.
+DESIGN_FREQUENCY = ISM_BANDS[0].centre
 
 
 # ------------------------------------------------------------------ one port
