@@ -24,7 +24,7 @@ def test_reprs_are_one_short_line_with_the_key_numbers(results):
         assert "\n" not in text and len(text) <= MAX_REPR + 40
         assert text.startswith(type(result).__name__ + "(")
     summary, _, budget, *_ = results
-    assert f"joint_efficiency={summary.joint_efficiency:.4g}" in repr(summary)
+    assert f"joint_direct={summary.joint_direct:.4g}" in repr(summary)
     assert f"efficiency={budget.efficiency:.4g}" in repr(budget)
 
 

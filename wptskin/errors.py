@@ -1,4 +1,4 @@
-"""The exceptions wptskin raises.
+"""The exceptions and warnings wptskin raises, and its deprecated names.
 
 Every error the package raises on purpose is a :class:`WptskinError`, so a caller can
 catch them all at once; each also inherits from the builtin that fits it (the pattern of
@@ -15,13 +15,19 @@ Examples
 "a.toml:7: `width` must be a length; got '4 kg'."
 >>> isinstance(err, ValueError)
 True
+
+A renamed public name stays one release as a deprecated alias (:func:`deprecated_alias`
+for an attribute, :func:`renamed_keyword` for a keyword argument) that warns with a
+:class:`DeprecationWarning` naming the new name and returns what the new name does.
 """
 
 from __future__ import annotations
 
+import warnings
 from os import PathLike
 
-__all__ = ["WptskinError", "InputError", "UnitError", "FileFormatError", "WptskinWarning"]
+__all__ = ["WptskinError", "InputError", "UnitError", "FileFormatError", "WptskinWarning",
+           "deprecated_alias", "renamed_keyword", "warn_renamed"]
 
 
 class WptskinError(Exception):
@@ -67,3 +73,83 @@ class FileFormatError(WptskinError, ValueError):
 
 class WptskinWarning(UserWarning):
     """Input that is suspect but computable (a segment shorter than the wire radius, ...)."""
+
+
+def warn_renamed(old: str, new: str, stacklevel: int = 2) -> None:
+    """Warn that ``old`` is deprecated in favour of ``new`` (a :class:`DeprecationWarning`).
+
+    Parameters
+    ----------
+    old : str
+        The old name as the user wrote it, e.g. ``"LinkSummary.joint_efficiency"``.
+    new : str
+        The name to use instead.
+    stacklevel : int, optional
+        As for :func:`warnings.warn`, counted from the caller of this function.
+    """
+    warnings.warn(f"`{old}` is deprecated; use `{new}`", DeprecationWarning,
+                  stacklevel=stacklevel + 1)
+
+
+def deprecated_alias(owner: str, old: str, new: str) -> property:
+    """A read-only property ``old`` that warns and returns the attribute ``new``.
+
+    Parameters
+    ----------
+    owner : str
+        The class's name, for the message (``"LinkSummary"``).
+    old, new : str
+        The deprecated attribute and the one that replaces it.
+
+    Examples
+    --------
+    >>> import warnings
+    >>> class Result:
+    ...     pair_direct = 0.79
+    ...     pair_efficiency = deprecated_alias("Result", "pair_efficiency", "pair_direct")
+    >>> with warnings.catch_warnings(record=True) as caught:
+    ...     warnings.simplefilter("always")
+    ...     value = Result().pair_efficiency
+    >>> value, str(caught[0].message)
+    (0.79, '`Result.pair_efficiency` is deprecated; use `pair_direct`')
+    """
+    def get(self):
+        warn_renamed(f"{owner}.{old}", new, stacklevel=2)
+        return getattr(self, new)
+
+    return property(get, doc=f"Deprecated alias of :attr:`{new}` (kept one release).")
+
+
+def renamed_keyword(kwargs: dict, old: str, new: str, value, function: str):
+    """The value of a renamed keyword argument, accepting the old keyword with a warning.
+
+    Parameters
+    ----------
+    kwargs : dict
+        The function's remaining keyword arguments; ``old`` is removed from it if present.
+    old, new : str
+        The deprecated keyword and the one that replaces it.
+    value
+        The value passed as ``new`` (None if not given).
+    function : str
+        The function's name, for the messages.
+
+    Returns
+    -------
+    The value passed under either name.
+
+    Raises
+    ------
+    TypeError
+        If both names are given, or if ``kwargs`` holds any other keyword.
+    """
+    if old in kwargs:
+        if value is not None:
+            raise TypeError(f"{function}() got both `{new}` and its deprecated name "
+                            f"`{old}`; pass `{new}` only.")
+        warn_renamed(f"{function}({old}=...)", f"{new}=", stacklevel=3)
+        value = kwargs.pop(old)
+    if kwargs:
+        raise TypeError(f"{function}() got an unexpected keyword argument "
+                        f"{next(iter(kwargs))!r}")
+    return value

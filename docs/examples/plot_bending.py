@@ -42,7 +42,7 @@ for row in rows:
     r = row.result
     fixed = "-" if r.fixed_efficiency is None else f"{100 * r.fixed_efficiency:.1f} %"
     change = 100 * (r.tx_inductance / straight.tx_inductance - 1)
-    print(f"{row.name:>12}  {change:+6.1f} %  {100 * r.joint_max_efficiency:6.1f} %  "
+    print(f"{row.name:>12}  {change:+6.1f} %  {100 * r.joint_as_driven:6.1f} %  "
           f"{fixed:>12}  {', '.join(f'{k:.4f}' for k in r.coupling)}")
 
 # %%

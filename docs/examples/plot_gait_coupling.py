@@ -38,10 +38,10 @@ print(f"{'omega t':>7}  " + "  ".join(f"{'k ' + n:>12}" for n in names)
       + f"  {'all RX':>7}  {'fixed':>7}")
 for phase, r in zip(phases, results, strict=True):
     print(f"{np.degrees(phase):5.0f} deg  " + "  ".join(f"{k:12.4f}" for k in r.coupling)
-          + f"  {100 * r.joint_max_efficiency:5.2f} %  {100 * r.fixed_efficiency:5.2f} %")
+          + f"  {100 * r.joint_as_driven:5.2f} %  {100 * r.fixed_efficiency:5.2f} %")
 
 k = np.array([r.coupling for r in results])
-total = np.array([r.joint_max_efficiency for r in results])
+total = np.array([r.joint_as_driven for r in results])
 print("\nspread of k over the cycle: "
       + ", ".join(f"{n} {100 * (k[:, i].max() / k[:, i].min() - 1):.2f} %"
                   for i, n in enumerate(names)))

@@ -51,9 +51,9 @@ for i, name in enumerate(names):
           f"  {piped.resonance_shift[i] / 1e3:+11.1f} kHz")
 print("\nk TX-RX: no metal " + ", ".join(f"{k:.4f}" for k in bare.coupling)
       + "; pipe " + ", ".join(f"{k:.4f}" for k in piped.coupling))
-print(f"maximum total efficiency: {100 * bare.max_efficiency:.1f} % without, "
-      f"{100 * piped.max_efficiency:.1f} % with the pipe "
-      f"({100 * (bare.max_efficiency - piped.max_efficiency):.1f} points)")
+print(f"maximum total efficiency: {100 * bare.joint_as_driven:.1f} % without, "
+      f"{100 * piped.joint_as_driven:.1f} % with the pipe "
+      f"({100 * (bare.joint_as_driven - piped.joint_as_driven):.1f} points)")
 print(f"with the loads optimal without metal: {100 * bare.fixed_efficiency:.1f} % -> "
       f"{100 * piped.fixed_efficiency:.1f} %")
 
@@ -82,7 +82,7 @@ for radius, height, drop in drops:
 fig, (bars, lines) = plt.subplots(1, 2, figsize=(10, 4), layout="constrained")
 x = np.arange(2)
 for offset, (label, values) in zip((-0.18, 0.18), (
-        ("matched loads", [bare.max_efficiency, piped.max_efficiency]),
+        ("matched loads", [bare.joint_as_driven, piped.joint_as_driven]),
         ("loads optimal without metal", [bare.fixed_efficiency, piped.fixed_efficiency])),
         strict=True):
     drawn = bars.bar(x + offset, 100 * np.array(values), width=0.36, label=label)

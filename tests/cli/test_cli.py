@@ -122,7 +122,8 @@ def test_field_writes_png_and_reports_rx_fields(tmp_path, capsys, kanada_path):
 def test_link_prints_efficiencies(capsys, kanada_path):
     assert main(["link", str(kanada_path)]) == 0
     out = capsys.readouterr().out
-    for label in ("max efficiency alone", "via drive loop", "optimal load R joint",
+    for label in ("max efficiency alone (pair_direct)", "via drive loop (pair_loop)",
+                  "max efficiency all RX via drive loop (joint_loop)", "optimal load R joint",
                   "band 6.765-6.795 MHz: worst efficiency", "C series TX"):
         assert label in out
 
@@ -135,7 +136,8 @@ def test_link_exports_touchstone_and_spice(tmp_path, capsys, kanada_path):
                  "--start", "6 MHz", "--stop", "7.5 MHz", "--points", "7"]) == 0
     data = json.loads(capsys.readouterr().out)
     assert data["touchstone"] == str(ts) and data["spice"] == str(cir)
-    assert 0 < data["max_efficiency_joint"] < 1
+    assert 0 < data["max_efficiency_all_rx_via_drive_loop_joint_loop"] < data[
+        "max_efficiency_all_rx_joint_direct"] < 1
     text = ts.read_text()
     assert text.startswith("! wptskin ") and "ports: TX, RX unit 1" in text
     text.encode("ascii")  # Touchstone is ASCII
@@ -162,7 +164,11 @@ def test_posture_needs_a_radius(capsys, kanada_path):
 
 def test_posture_gait(capsys, kanada_path):
     assert main(["posture", str(kanada_path), "--gait", "serpentine", "--steps", "3"]) == 0
-    assert "worst:" in capsys.readouterr().out
+    assert "(all RX, joint_loop)" in capsys.readouterr().out
+    assert main(["posture", str(kanada_path), "--gait", "serpentine", "--steps", "3",
+                 "--json"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    assert 0.5 < data["worst_joint_as_driven"] < 1
 
 
 def test_posture_fitting_study(tmp_path, capsys, kanada_path):
@@ -250,7 +256,7 @@ def test_sweep_command_writes_netcdf_and_resumes(tmp_path, capsys, kanada_path):
     import xarray as xr
 
     sweep = tmp_path / "s.toml"
-    sweep.write_text(f'[sweep]\ndesign = "{kanada_path}"\noutputs = ["joint_efficiency"]\n'
+    sweep.write_text(f'[sweep]\ndesign = "{kanada_path}"\noutputs = ["joint_loop"]\n'
                      '[sweep.parameters]\n"tx.width" = ["3 cm", "4 cm"]\n'
                      'distance = ["1 cm", "2 cm"]\n')
     out, ckpt = tmp_path / "s.nc", tmp_path / "ckpt"
@@ -258,9 +264,9 @@ def test_sweep_command_writes_netcdf_and_resumes(tmp_path, capsys, kanada_path):
     assert main(args) == 0
     text = capsys.readouterr().out
     assert "4 cases (cartesian: tx.width (2) x distance (2))" in text
-    assert "best joint efficiency" in text and out.exists()
+    assert "best joint efficiency (joint_loop)" in text and out.exists()
     first = xr.load_dataset(out, engine="h5netcdf")
-    assert first["joint_efficiency"].dims == ("tx.width", "distance")
+    assert first["joint_loop"].dims == ("tx.width", "distance")
     assert main(args) == 0  # every case is in the checkpoint: the same result again
     capsys.readouterr()
     xr.testing.assert_identical(first, xr.load_dataset(out, engine="h5netcdf"))

@@ -29,9 +29,9 @@ def test_straight_backbone_matches_the_straight_link(design):
     summary = link_summary(design)
     on_chain = posture_result(design, straight(design.body_length))
     flat = posture_result(design)
-    assert on_chain.joint_max_efficiency == pytest.approx(flat.joint_max_efficiency,
+    assert on_chain.joint_as_driven == pytest.approx(flat.joint_as_driven,
                                                           rel=1e-9, abs=0)
-    assert flat.joint_max_efficiency == pytest.approx(summary.loop_joint_efficiency,
+    assert flat.joint_as_driven == pytest.approx(summary.joint_loop,
                                                       rel=1e-12, abs=0)
     np.testing.assert_allclose(on_chain.coupling, flat.coupling, rtol=1e-9)
 
@@ -41,16 +41,16 @@ def test_bending_study_rows_and_trends(study):
     assert names == ["straight", "C r = 3 cm", "S r = 3 cm", "C r = 6 cm", "S r = 6 cm",
                      "C r = 9 cm", "S r = 9 cm"]
     ref = study[0].result
-    assert ref.fixed_efficiency == pytest.approx(ref.joint_max_efficiency, rel=1e-12, abs=0)
+    assert ref.fixed_efficiency == pytest.approx(ref.joint_as_driven, rel=1e-12, abs=0)
     change = {r.name: r.result.tx_inductance / ref.tx_inductance - 1 for r in study[1:]}
     # Bending the skin lowers L_TX, the more the tighter: the U's two arms face each other.
     assert all(c < 0 for c in change.values())
     assert abs(change["C r = 3 cm"]) > abs(change["C r = 6 cm"]) > abs(change["C r = 9 cm"])
     for row in study[1:]:
         # The matched maximum bounds what fixed capacitors and loads achieve.
-        assert row.result.fixed_efficiency <= row.result.joint_max_efficiency + 1e-12
+        assert row.result.fixed_efficiency <= row.result.joint_as_driven + 1e-12
         # The paper measured more than 50 % in every posture; the model stays above it.
-        assert row.result.max_efficiency.min() > 0.5
+        assert row.result.pair_as_driven.min() > 0.5
 
 
 def test_fixed_tuning_writes_the_straight_capacitors(design):
@@ -68,10 +68,10 @@ def test_gait_cycle_and_obstacle_sequence(design):
     sequence, moving = obstacle_series(design, duration=20.0, dt=5.0)
     assert len(moving) == len(sequence.times) == 5
     assert sequence.joints[1, 1] > sequence.joints[0, 1]  # the held shape moved rearward
-    assert all(r.joint_max_efficiency > 0.5 for r in moving)
+    assert all(r.joint_as_driven > 0.5 for r in moving)
 
 
 def test_side_placement_of_a_bent_body(design):
     chain = c_shape(design.body_length, 0.09, centre=0.2)
     side = posture_result(design, chain, placement="side", side_offset=0.02)
-    assert 0 < side.joint_max_efficiency < 1 and np.all(side.coupling > 0)
+    assert 0 < side.joint_as_driven < 1 and np.all(side.coupling > 0)

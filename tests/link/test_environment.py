@@ -51,14 +51,14 @@ def test_motors_detune_the_rx_and_cost_a_little(motors):
     assert np.all(boxes.resonance_shift[1:4] > 0)
     assert np.all(boxes.coupling < none.coupling)
     # The paper saw almost no change with the joint units in place: under 2 points here.
-    assert 0 < none.max_efficiency - boxes.max_efficiency < 0.02
-    assert boxes.fixed_efficiency <= boxes.max_efficiency + 1e-12
+    assert 0 < none.joint_as_driven - boxes.joint_as_driven < 0.02
+    assert boxes.fixed_efficiency <= boxes.joint_as_driven + 1e-12
     # the summary's best joint efficiency (through the drive loop), exactly
     from wptskin.link import Link, link_summary
 
     with_boxes = Link.from_design(motors, bodies=motors.bodies())
-    assert boxes.max_efficiency == link_summary(motors, with_boxes).best_joint_efficiency
-    assert none.max_efficiency == link_summary(motors).best_joint_efficiency
+    assert boxes.joint_as_driven == link_summary(motors, with_boxes).joint_as_driven
+    assert none.joint_as_driven == link_summary(motors).joint_as_driven
 
 
 def test_metal_cli(tmp_path, capsys, base):

@@ -128,23 +128,23 @@ def test_link_summary_against_the_zargham_gulak_formula(setup):
     k = params.coupling[0, 1:4]
     q = params.quality_factor
     # Series-tuned, no mutual resistance: each pair is exactly k^2 Q1 Q2's maximum.
-    np.testing.assert_allclose(summary.pair_efficiency, max_efficiency(k, q[0], q[1:4]),
+    np.testing.assert_allclose(summary.pair_direct, max_efficiency(k, q[0], q[1:4]),
                                rtol=1e-10)
     # The optimal load of a series-tuned RX is R2 sqrt(1 + k^2 Q1 Q2), resistive.
     np.testing.assert_allclose(summary.pair_load.real,
                                params.resistance[1:4] * np.sqrt(1 + k**2 * q[0] * q[1:4]),
                                rtol=1e-9)
     np.testing.assert_allclose(summary.pair_load.imag, 0, atol=1e-9)
-    assert summary.pair_efficiency.max() < summary.joint_efficiency < 1
+    assert summary.pair_direct.max() < summary.joint_direct < 1
     assert summary.joint_split.sum() == pytest.approx(1, rel=1e-12, abs=0)
     # Through the drive loop the TX is a lossy relay: less than driving it directly.
-    assert 0.5 < summary.loop_joint_efficiency < summary.joint_efficiency
-    assert np.all(summary.loop_pair_efficiency < summary.pair_efficiency)
+    assert 0.5 < summary.joint_loop < summary.joint_direct
+    assert np.all(summary.pair_loop < summary.pair_direct)
     # The band grid contains 6.78 MHz, where the efficiency is the optimum itself.
     at = np.argmin(np.abs(summary.band_frequency - 6.78e6))
-    assert summary.band_efficiency[at] == pytest.approx(summary.loop_joint_efficiency,
+    assert summary.band_efficiency[at] == pytest.approx(summary.joint_loop,
                                                         rel=1e-9, abs=0)
-    assert summary.band.passed and summary.band.worst <= summary.loop_joint_efficiency
+    assert summary.band.passed and summary.band.worst <= summary.joint_loop
 
 
 def test_link_summary_at_a_design_load(tmp_path, kanada_path):
@@ -155,7 +155,7 @@ def test_link_summary_at_a_design_load(tmp_path, kanada_path):
     path = tmp_path / "load.toml"
     path.write_text(text)
     summary = link_summary(read_design(path))
-    assert 0 < summary.load_efficiency <= summary.loop_joint_efficiency
+    assert 0 < summary.load_efficiency <= summary.joint_loop
     assert summary.load_split.sum() == pytest.approx(1, rel=1e-12, abs=0)
     assert summary.input_impedance.real > 0
 
@@ -176,14 +176,14 @@ def test_e_series_capacitors_and_their_cost(tmp_path, kanada, kanada_path):
     assert all(np.min(np.abs(mantissas - m)) < 1e-9 for m in series / decade)
     # Exact capacitors are optimal; rounded ones (up to ~10 % off) cost efficiency at the
     # same loads, but less than the whole link.
-    assert 0 < summary.rounding_cost < summary.loop_joint_efficiency
+    assert 0 < summary.rounding_cost < summary.joint_loop
     exact = link_summary(kanada)
     assert exact.rounding_cost is None
     # Without the band (postures, objects, sweep cases): the same efficiencies at f0,
     # no band response and no rounding cost.
     short = link_summary(design, band=False)
-    for name in ("pair_efficiency", "joint_efficiency", "loop_pair_efficiency",
-                 "loop_joint_efficiency", "joint_loads"):
+    for name in ("pair_direct", "joint_direct", "pair_loop",
+                 "joint_loop", "joint_loads"):
         np.testing.assert_array_equal(getattr(short, name), getattr(summary, name))
     assert short.band is None and short.rounding_cost is None and summary.band is not None
     assert short.band_frequency.size == short.band_efficiency.size == 0
@@ -203,11 +203,11 @@ def test_a_pair_is_the_tx_with_that_rx_alone(tuning, kanada):
     for k, unit in enumerate(design.units):
         single = dataclasses.replace(design, units=(unit,), power=None)
         alone = link_summary(single)
-        assert full.pair_efficiency[k] == pytest.approx(alone.pair_efficiency[0],
+        assert full.pair_direct[k] == pytest.approx(alone.pair_direct[0],
                                                         rel=1e-9, abs=0)
-        assert full.loop_pair_efficiency[k] == pytest.approx(
-            alone.loop_pair_efficiency[0], rel=1e-9, abs=0)
-    assert np.all(full.pair_efficiency > 0.6)
+        assert full.pair_loop[k] == pytest.approx(
+            alone.pair_loop[0], rel=1e-9, abs=0)
+    assert np.all(full.pair_direct > 0.6)
 
 
 @pytest.mark.parametrize("name, radius", [("kanada2025.toml", 0.03),

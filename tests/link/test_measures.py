@@ -105,13 +105,13 @@ def test_joint_measures_optimise_every_load_together(link):
 
 def test_the_summary_is_the_named_measures(design, link):
     summary = link_summary(design, link)
-    np.testing.assert_allclose(summary.pair_efficiency, efficiency(link, "pair_direct"),
+    np.testing.assert_allclose(summary.pair_direct, efficiency(link, "pair_direct"),
                                rtol=1e-12)
-    np.testing.assert_allclose(summary.loop_pair_efficiency, efficiency(link, "pair_loop"),
+    np.testing.assert_allclose(summary.pair_loop, efficiency(link, "pair_loop"),
                                rtol=1e-12)
-    assert summary.joint_efficiency == pytest.approx(float(efficiency(link, "joint_direct")),
+    assert summary.joint_direct == pytest.approx(float(efficiency(link, "joint_direct")),
                                                      rel=1e-12)
-    assert summary.loop_joint_efficiency == pytest.approx(
+    assert summary.joint_loop == pytest.approx(
         float(efficiency(link, "joint_loop")), rel=1e-12)
     assert default_measure(design) == Measure(name="joint_loop")
     assert default_measure(dataclasses.replace(design, drive_loop=None)) == Measure(

@@ -111,7 +111,7 @@ def test_bending_study_gives_both_sides_of_every_bend(one_unit, side_study):
     direct = posture_result(side, chain, wall=-1)  # the C turns left: concave is +N
     assert by["C r = 6 cm, concave"].coupling[0] == pytest.approx(direct.coupling[0],
                                                                   rel=1e-12)
-    assert rows[1].result.pair_direct_efficiency.shape == (1,)
+    assert rows[1].result.pair_direct.shape == (1,)
     only = bending_study(side, (0.06,), sides=("concave",))
     assert [r.name for r in only] == ["straight", "C r = 6 cm, concave", "S r = 6 cm, concave"]
     # The top wall keeps its rows and names.
@@ -128,12 +128,12 @@ def test_bending_figure_draws_each_side_in_its_panel(side_study):
     assert "convex wall" in convex.get_title(loc="left")
     assert "concave wall" in concave.get_title(loc="left")
     labels = [line.get_label() for line in convex.lines]
-    assert labels[:3] == ["C, convex: matched maximum",
+    assert labels[:3] == ["C, convex: matched maximum (joint_loop)",
                           "C, convex: capacitors and loads of the straight body",
                           "C, convex: lowest RX alone, TX driven (pair_direct)"]
     assert not any("concave" in label for label in labels)
     lowest = convex.lines[2].get_ydata()
-    np.testing.assert_allclose(lowest, [100 * rows[1].result.pair_direct_efficiency.min()])
+    np.testing.assert_allclose(lowest, [100 * rows[1].result.pair_direct.min()])
     assert [line.get_label() for line in inductance.lines[:4]] == [
         "C, convex", "S, convex", "C, concave", "S, concave"]
     assert inductance.lines[2].get_linestyle() == "--"  # concave dashed

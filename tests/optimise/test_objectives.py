@@ -69,11 +69,11 @@ def test_unknown_conductor_density_is_refused(design):
         conductor_mass(dataclasses.replace(design, rx=brass))
 
 
-def test_link_efficiency_is_the_loop_joint_efficiency(design):
+def test_link_efficiency_is_the_joint_loop_measure(design):
     s = link_summary(design)
-    assert link_efficiency(design) == pytest.approx(s.loop_joint_efficiency, rel=1e-12)
+    assert link_efficiency(design) == pytest.approx(s.joint_loop, rel=1e-12)
     direct = dataclasses.replace(design, drive_loop=None)
-    assert link_efficiency(direct) == pytest.approx(link_summary(direct).joint_efficiency,
+    assert link_efficiency(direct) == pytest.approx(link_summary(direct).joint_direct,
                                                     rel=1e-12)
 
 

@@ -72,12 +72,13 @@ def test_posture_bending_and_gait_figures(kanada):
     rows = bending_study(kanada, radii=(0.06,))
     eff, ind = bending_figure(rows, kanada).axes
     assert [line.get_label() for line in eff.lines][:2] == [
-        "C: matched maximum", "C: capacitors and loads of the straight body"]
+        "C: matched maximum (joint_loop)", "C: capacitors and loads of the straight body"]
     assert len(ind.lines[1].get_xdata()) == 1
     phases, results = gait_series(kanada, steps=3)
     k_ax, e_ax = gait_figure(phases, results, kanada).axes
     assert len(k_ax.lines) == 3 and len(k_ax.lines[0].get_xdata()) == 3
-    assert "all RX, matched" in [line.get_label() for line in e_ax.lines]
+    assert "all RX, matched (joint_loop)" in [line.get_label() for line in e_ax.lines]
+    assert "unit 1 alone (pair_loop)" in [line.get_label() for line in e_ax.lines]
 
 
 def test_posture_figures_draw_into_the_axes_or_figure_given(study, kanada,

@@ -63,8 +63,16 @@ def test_the_bending_table_names_its_measures_and_gives_the_pair_direct_minimum(
 
     rows = bending_study(kanada, (0.06,))
     table = study_table([r.name for r in rows], [r.result for r in rows], kanada, "t")
-    lowest = next(r for r in table.rows if r.label == "lowest RX alone, TX driven directly")
-    assert lowest.values == tuple(float(min(r.result.pair_direct_efficiency)) for r in rows)
+    lowest = next(r for r in table.rows
+                  if r.label == "lowest RX alone, TX driven directly (pair_direct)")
+    assert lowest.values == tuple(float(min(r.result.pair_direct)) for r in rows)
+    # every efficiency row names its measure, and its JSON key does too
+    labels = [r.label for r in table.rows]
+    assert "max efficiency unit 1 alone (pair_loop)" in labels
+    assert "max efficiency all RX (joint_loop)" in labels
+    keys = table.to_json()["coils"][0]
+    assert keys["max_efficiency_all_rx_joint_loop"] == rows[0].result.joint_as_driven
+    assert keys["lowest_rx_alone_tx_driven_directly_pair_direct"] == lowest.values[0]
     notes = {n.label: n.values[0] for n in table.notes}
     assert notes["measures"].startswith("each unit alone: pair_loop (matched); all RX: "
                                         "joint_loop (matched); lowest RX alone: pair_direct")

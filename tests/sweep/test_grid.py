@@ -81,7 +81,7 @@ SWEEP = """\
 [sweep]
 design = "../kanada2025.toml"   # relative to this file
 kind = "zipped"
-outputs = ["joint_efficiency", "coupling"]
+outputs = ["joint_loop", "coupling"]
 
 [sweep.parameters]
 "tx.width" = ["2 cm", "3 cm", "4 cm", "5 cm"]
@@ -97,7 +97,7 @@ def test_read_sweep(tmp_path):
     assert design == tmp_path / "kanada2025.toml"
     assert grid == zipped({"tx.width": ["2 cm", "3 cm", "4 cm", "5 cm"],
                            "distance": {"start": "0.5 cm", "stop": "2 cm", "num": 4}})
-    assert outputs == ("joint_efficiency", "coupling")
+    assert outputs == ("joint_loop", "coupling")
     path.write_text('[sweep]\ndesign = "/abs/d.toml"\n[sweep.parameters]\n"rx.turns" = [3, 4]\n',
                     encoding="utf-8")
     design, grid, outputs = read_sweep(path)
@@ -107,7 +107,7 @@ def test_read_sweep(tmp_path):
 @pytest.mark.parametrize(("edit", "line", "match", "error"), [
     (("kind = \"zipped\"", "kind = \"diagonal\""), 3, "`sweep.kind` must be one of",
      InputError),
-    (("[\"joint_efficiency\"", "[\"joint_eficiency\""), 4,
+    (("[\"joint_loop\"", "[\"joint_lop\""), 4,
      "`sweep.outputs\\[0\\]` must be one of", InputError),
     (("\"tx.width\" =", "\"tx.widht\" ="), 7, "`sweep.parameters.tx.widht` must be a "
      "sweepable parameter.*Did you mean `tx.width`", InputError),
@@ -152,3 +152,35 @@ def test_read_sweep_not_toml_and_missing(tmp_path):
     assert info.value.line == 3
     with pytest.raises(InputError, match="must exist"):
         read_sweep(tmp_path / "nothing.toml")
+
+
+@pytest.mark.parametrize(("design", "old", "new"), [
+    ("kanada2025.toml", "pair_efficiency", "pair_direct"),
+    ("kanada2025.toml", "loop_pair_efficiency", "pair_loop"),
+    ("kanada2025.toml", "joint_efficiency", "joint_loop"),  # driven through its loop
+    ("examples/short_three_turn.toml", "joint_efficiency", "joint_direct"),  # no loop
+])
+def test_read_sweep_takes_the_old_output_names_with_a_warning(tmp_path, root, design, old,
+                                                               new):
+    path = tmp_path / "s.toml"
+    path.write_text(f'[sweep]\ndesign = "{root / "coil_designs" / design}"\n'
+                    f'outputs = ["coupling", "{old}"]\n'
+                    '[sweep.parameters]\n"rx.turns" = [3, 4]\n', encoding="utf-8")
+    with pytest.warns(DeprecationWarning) as caught:
+        _, _, outputs = read_sweep(path)
+    assert outputs == ("coupling", new)
+    assert [str(w.message) for w in caught] == [
+        f"{path}:3: `sweep.outputs` names {old!r}, which is deprecated; use {new!r}"]
+    assert caught[0].filename == __file__
+
+
+def test_read_sweep_old_and_new_name_of_one_output_is_an_error(tmp_path, kanada_path):
+    path = tmp_path / "s.toml"
+    path.write_text(f'[sweep]\ndesign = "{kanada_path}"\n'
+                    'outputs = ["pair_direct", "pair_efficiency"]\n'
+                    '[sweep.parameters]\n"rx.turns" = [3, 4]\n', encoding="utf-8")
+    with pytest.warns(DeprecationWarning), pytest.raises(
+            InputError, match=r"must name each output once; got \['pair_direct', "
+            r"'pair_direct'\] \(old names renamed\)") as info:
+        read_sweep(path)
+    assert info.value.line == 3

@@ -23,7 +23,7 @@ def test_dataset_layout(design, grid8, serial8):
     assert ds.sizes == {"tx.width": 4, "distance": 2, "unit": 3}
     assert list(ds.data_vars) == [*OUTPUTS, "error"]
     assert ds["coupling"].dims == ("tx.width", "distance", "unit")
-    assert ds["joint_efficiency"].dims == ("tx.width", "distance")
+    assert ds["joint_loop"].dims == ("tx.width", "distance")
     assert list(ds["unit"].values) == [u.name for u in design.units]
     for name in OUTPUTS:
         assert ds[name].attrs["units"] and ds[name].attrs["long_name"]
@@ -67,11 +67,11 @@ def test_dask_local_cluster_equals_serial(design, grid8, serial8):
 def test_zipped_sweep_has_case_dimension_with_parameter_coordinates(design, serial8):
     g = zipped({"tx.width": ["2 cm", "4 cm"], "distance": ["1 cm", "0.5 cm"]})
     ds = run_sweep(design, g, workers=1, progress=False,
-                   outputs=["joint_efficiency", "coupling"])
-    assert ds["joint_efficiency"].dims == ("case",) and list(ds["case"].values) == [0, 1]
-    assert list(ds.data_vars) == ["joint_efficiency", "coupling", "error"]
+                   outputs=["joint_loop", "coupling"])
+    assert ds["joint_loop"].dims == ("case",) and list(ds["case"].values) == [0, 1]
+    assert list(ds.data_vars) == ["joint_loop", "coupling", "error"]
     assert ds["tx.width"].dims == ("case",) and ds["tx.width"].attrs["units"] == "m"
-    assert ds["joint_efficiency"].values[1] == serial8["joint_efficiency"].sel(
+    assert ds["joint_loop"].values[1] == serial8["joint_loop"].sel(
         {"tx.width": ds["tx.width"].values[1], "distance": ds["distance"].values[1]}).item()
     assert ds.attrs["grid_kind"] == "zipped"
 
@@ -89,8 +89,8 @@ def test_failing_case_is_nan_with_error_and_warning(design):
     with pytest.warns(WptskinWarning, match=r"1 of 2 sweep cases failed.*variable `error`.*"
                       r"case 0 \(\{'distance': 0.0005\}\).*the wires touch"):
         ds = run_sweep(design, g, workers=1, progress=False)
-    assert np.isnan(ds["joint_efficiency"].values[0]) and np.isnan(ds["coupling"][0]).all()
-    assert ds["joint_efficiency"].values[1] == pytest.approx(0.78, rel=0.05, abs=0)
+    assert np.isnan(ds["joint_loop"].values[0]) and np.isnan(ds["coupling"][0]).all()
+    assert ds["joint_loop"].values[1] == pytest.approx(0.78, rel=0.05, abs=0)
     assert "wires touch" in ds["error"].values[0] and ds["error"].values[1] == ""
     assert ds.attrs["failed_cases"] == 1
 
@@ -108,11 +108,11 @@ def test_netcdf_round_trip_sel_and_dataframe(tmp_path, serial8):
     back = load_sweep(path)
     xr.testing.assert_identical(back, serial8)
     assert back.sel({"tx.width": 0.04, "distance": 0.01}, method="nearest")[
-        "joint_efficiency"].item() == serial8["joint_efficiency"].values[2, 1]
+        "joint_loop"].item() == serial8["joint_loop"].values[2, 1]
     frame = back["coupling"].sel({"tx.width": 0.04}, method="nearest").to_dataframe()
     assert frame.index.names == ["distance", "unit"] and len(frame) == 6
     whole = back.to_dataframe()
-    assert len(whole) == 4 * 2 * 3 and "joint_efficiency" in whole.columns
+    assert len(whole) == 4 * 2 * 3 and "joint_loop" in whole.columns
     with pytest.raises(InputError, match="must exist"):
         load_sweep(tmp_path / "nothing.nc")
 
@@ -145,8 +145,41 @@ def test_bad_arguments(design, kwargs, match):
 
 def test_loop_output_needs_a_drive_loop(design):
     bare = _no_drive_loop(design)
-    with pytest.raises(InputError, match="'loop_pair_efficiency' from a design without a "
+    with pytest.raises(InputError, match="'pair_loop' from a design without a "
                        "drive loop"):
-        run_sweep(bare, cartesian({"tx.width": [0.02]}), outputs=["loop_pair_efficiency"])
+        run_sweep(bare, cartesian({"tx.width": [0.02]}), outputs=["pair_loop"])
     ds = run_sweep(bare, cartesian({"tx.width": [0.02]}), workers=1, progress=False)
-    assert "loop_pair_efficiency" not in ds and "pair_efficiency" in ds
+    assert "pair_loop" not in ds and "joint_loop" not in ds
+    assert "pair_direct" in ds and "joint_direct" in ds
+    with pytest.raises(InputError, match="'joint_loop' from a design without a drive loop"):
+        run_sweep(bare, cartesian({"tx.width": [0.02]}), outputs=["coupling", "joint_loop"])
+
+
+def test_old_output_names_are_renamed_with_a_warning(design, serial8):
+    grid = cartesian({"tx.width": ["4 cm"], "distance": ["1 cm"]})
+    with pytest.warns(DeprecationWarning) as caught:
+        ds = run_sweep(design, grid, workers=1, progress=False,
+                       outputs=["joint_efficiency", "pair_efficiency"])
+    assert [str(w.message) for w in caught] == [
+        "`run_sweep(outputs=['joint_efficiency'])` is deprecated; use `'joint_loop'`",
+        "`run_sweep(outputs=['pair_efficiency'])` is deprecated; use `'pair_direct'`"]
+    assert {w.filename for w in caught} == {__file__}
+    assert list(ds.data_vars) == ["joint_loop", "pair_direct", "error"]
+    at = {"tx.width": 0.04, "distance": 0.01}
+    assert ds["joint_loop"].values.item() == serial8["joint_loop"].sel(at).item()
+    bare = _no_drive_loop(design)
+    with pytest.warns(DeprecationWarning, match="use `'joint_direct'`"):
+        ds = run_sweep(bare, grid, workers=1, progress=False, outputs=["joint_efficiency"])
+    assert list(ds.data_vars) == ["joint_direct", "error"]
+
+
+def test_the_outputs_are_the_link_summarys_measures(design, serial8):
+    from wptskin.link import link_summary
+
+    summary = link_summary(design, band=False)
+    at = serial8.sel({"tx.width": 0.04, "distance": 0.01})
+    assert at["joint_direct"].item() == summary.joint_direct
+    assert at["joint_loop"].item() == summary.joint_loop
+    np.testing.assert_array_equal(at["pair_direct"].values, summary.pair_direct)
+    np.testing.assert_array_equal(at["pair_loop"].values, summary.pair_loop)
+    assert at["joint_loop"].attrs["long_name"].startswith("joint_loop: ")

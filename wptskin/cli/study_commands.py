@@ -91,8 +91,8 @@ def run_posture(args) -> dict:
                          "body_width": design.robot_width,
                          "side": side if placement == "side" else None}
     if args.gait:
-        text += "\n" + worst_posture_line(results)
-        data["worst_max_efficiency"] = min(r.joint_max_efficiency for r in results)
+        text += "\n" + worst_posture_line(results, design)
+        data["worst_joint_as_driven"] = min(r.joint_as_driven for r in results)
     if args.output:
         path = save_figure(draw[0](*draw[1:]), args.output)
         text += f"\nwrote {path}"

@@ -25,7 +25,7 @@ import numpy as np
 
 from wptskin._display import Display
 from wptskin.design import Design
-from wptskin.errors import InputError
+from wptskin.errors import InputError, deprecated_alias
 from wptskin.geometry.placement import SIDES, STRAIGHT_SWEEP, side_wall
 from wptskin.link.drive import drive_configuration
 from wptskin.link.model import Link
@@ -47,27 +47,37 @@ class PostureResult(Display):
         The TX's self-inductance at the design frequency [H].
     coupling : ndarray, shape (n_rx,)
         k between the TX and each RX [1].
-    max_efficiency : ndarray, shape (n_rx,)
-        Maximum efficiency of the TX (through the drive loop if the design has one) with
-        each RX alone [1].
-    joint_max_efficiency : float
-        Maximum total efficiency into all RX together [1].
+    pair_as_driven : ndarray, shape (n_rx,)
+        The pair measure of the way the design is driven: ``pair_loop`` if it has a drive
+        loop, else ``pair_direct``; the maximum efficiency of the TX with each RX alone
+        [1].
+    joint_as_driven : float
+        ``joint_loop`` if the design has a drive loop, else ``joint_direct``: the maximum
+        total efficiency into all RX together [1].
     fixed_efficiency : float or None
-        Total efficiency with the capacitors and loads of the straight body kept [1];
-        None for the straight body itself or a design without tuning.
-    pair_direct_efficiency : ndarray, shape (n_rx,), or None
+        The total efficiency into all RX, driven as the design is, with the capacitors
+        *and* the loads of the straight body kept [1] (not a maximum: the loads are
+        fixed too); None for the straight body itself or a design without tuning.
+    pair_direct : ndarray, shape (n_rx,), or None
         ``pair_direct``: the maximum efficiency of the TX with each RX alone, the TX port
         driven, the other receivers (and the drive loop) removed, the capacitors re-tuned
-        to the posture's L [1]. The same as ``max_efficiency`` for a design without a
+        to the posture's L [1]. The same as ``pair_as_driven`` for a design without a
         drive loop.
     """
 
     tx_inductance: float
     coupling: np.ndarray
-    max_efficiency: np.ndarray
-    joint_max_efficiency: float
+    pair_as_driven: np.ndarray
+    joint_as_driven: float
     fixed_efficiency: float | None
-    pair_direct_efficiency: np.ndarray | None = None
+    pair_direct: np.ndarray | None = None
+
+    # The old names, deprecated (one name per measure, issue 18); kept one release.
+    max_efficiency = deprecated_alias("PostureResult", "max_efficiency", "pair_as_driven")
+    joint_max_efficiency = deprecated_alias("PostureResult", "joint_max_efficiency",
+                                            "joint_as_driven")
+    pair_direct_efficiency = deprecated_alias("PostureResult", "pair_direct_efficiency",
+                                              "pair_direct")
 
 
 def fixed_tuning(design: Design) -> tuple[Design, list]:
@@ -123,9 +133,8 @@ def posture_result(design: Design, backbone=None, placement: str | None = None,
     link = Link.from_design(design, coils)
     summary = link_summary(design, link, band=False)  # the efficiencies at f0 only
     rx = link.indices("rx")
-    pair = (summary.loop_pair_efficiency if summary.loop_pair_efficiency is not None
-            else summary.pair_efficiency)
-    joint = summary.best_joint_efficiency
+    pair = summary.pair_loop if summary.pair_loop is not None else summary.pair_direct
+    joint = summary.joint_as_driven
     fixed_eta = None
     if fixed is not None and design.tuning is not None:
         fixed_design, loads = fixed
@@ -136,9 +145,9 @@ def posture_result(design: Design, backbone=None, placement: str | None = None,
         fixed_eta = float(used.efficiency(0, loads).efficiency)
     return PostureResult(tx_inductance=float(summary.parameters.inductance[0, 0]),
                          coupling=summary.parameters.coupling[0, rx],
-                         max_efficiency=np.asarray(pair), joint_max_efficiency=float(joint),
+                         pair_as_driven=np.asarray(pair), joint_as_driven=float(joint),
                          fixed_efficiency=fixed_eta,
-                         pair_direct_efficiency=np.asarray(summary.pair_efficiency))
+                         pair_direct=np.asarray(summary.pair_direct))
 
 
 @dataclass(frozen=True, repr=False, kw_only=True)

@@ -16,7 +16,7 @@ import numpy as np
 
 from wptskin._display import Display
 from wptskin.design import Design
-from wptskin.errors import InputError
+from wptskin.errors import InputError, deprecated_alias
 from wptskin.link.drive import drive_configuration
 from wptskin.link.measures import Measure, efficiency
 from wptskin.link.model import Link
@@ -44,10 +44,13 @@ class MetalEffect(Display):
     resonance_shift : ndarray, shape (n,)
         Shift of each coil's resonance with its (unchanged) tuning capacitor,
         f0 (sqrt(L0 / L) - 1) [Hz]; 0 for untuned coils.
-    max_efficiency : float
-        Maximum total efficiency into all RX (matched loads) [1].
+    joint_as_driven : float
+        ``joint_loop`` if the design has a drive loop, else ``joint_direct``
+        (:mod:`wptskin.link.measures`): the maximum total efficiency into all RX, loads
+        matched, the tuning capacitors those chosen without metal [1].
     fixed_efficiency : float
-        Total efficiency with the loads that were optimal without metal [1].
+        The total efficiency into all RX, driven as the design is, with the capacitors
+        *and* the loads of the metal-free body kept [1] (not a maximum).
     """
 
     name: str
@@ -55,8 +58,11 @@ class MetalEffect(Display):
     resistance: np.ndarray
     coupling: np.ndarray
     resonance_shift: np.ndarray
-    max_efficiency: float
+    joint_as_driven: float
     fixed_efficiency: float
+
+    # The old name, deprecated (one name per measure, issue 18); kept one release.
+    max_efficiency = deprecated_alias("MetalEffect", "max_efficiency", "joint_as_driven")
 
 
 def metal_effects(design: Design) -> list[MetalEffect]:
@@ -94,13 +100,13 @@ def metal_effects(design: Design) -> list[MetalEffect]:
         rx = link.indices("rx")
         lmat = z.imag / omega
         coupling = lmat[0, rx] / np.sqrt(inductance[0] * inductance[rx])
-        best = link_summary(design, link, band=False).best_joint_efficiency
+        best = link_summary(design, link, band=False).joint_as_driven
         used = drive_configuration(link, f0, via)
         fixed = float(used.efficiency(0, loads).efficiency)
         shift = np.where(tuned, design.frequency * (np.sqrt(l0 / inductance) - 1), 0.0)
         out.append(MetalEffect(name=name, inductance=inductance, resistance=np.diag(z).real,
                                coupling=coupling, resonance_shift=shift,
-                               max_efficiency=float(best), fixed_efficiency=fixed))
+                               joint_as_driven=float(best), fixed_efficiency=fixed))
     return out
 
 
@@ -315,7 +321,7 @@ def pipe_study(design: Design, radii=(0.01, 0.015, 0.02, 0.03),
         The maximum total efficiency without the pipe minus that with it.
     """
     pipe = next(m for m in design.metal if m.name == name)
-    reference = metal_effects(dataclasses.replace(design, metal=(pipe,)))[0].max_efficiency
+    reference = metal_effects(dataclasses.replace(design, metal=(pipe,)))[0].joint_as_driven
     out = []
     for radius in radii:
         for height in heights:
@@ -323,7 +329,7 @@ def pipe_study(design: Design, radii=(0.01, 0.015, 0.02, 0.03),
                 continue
             moved = dataclasses.replace(pipe, size=(radius, *pipe.size[1:]), height=height)
             effect = metal_effects(dataclasses.replace(design, metal=(moved,)))[1]
-            out.append((float(radius), float(height), reference - effect.max_efficiency))
+            out.append((float(radius), float(height), reference - effect.joint_as_driven))
     return out
 
 
@@ -366,7 +372,7 @@ def ferrite_study(design: Design, height: float, metal: str = "stainless_304",
         link = Link(design=design, coils=bare.coils, roles=bare.roles, external=bare.external,
                     bodies=(), halfspace=None if layers is None else (layers, height))
         summary = link_summary(design, link, band=False)
-        out.append((name, float(summary.best_joint_efficiency)))
+        out.append((name, float(summary.joint_as_driven)))
     return out
 
 

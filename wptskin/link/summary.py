@@ -20,7 +20,7 @@ from wptskin.circuit.network import network_max_efficiency
 from wptskin.circuit.tuning import BandCheck, band_check, ism_band, nearest_ism_band
 from wptskin.design import Design
 from wptskin.em import ac_resistance, coupling_coefficients, dc_resistance
-from wptskin.errors import WptskinWarning
+from wptskin.errors import WptskinWarning, deprecated_alias
 from wptskin.link.drive import drive_configuration
 from wptskin.link.measures import efficiency
 from wptskin.link.model import Link
@@ -115,21 +115,24 @@ class LinkSummary(Display):
     capacitances : dict of str to ndarray
         The design's tuning capacitors per coil: ``series``, ``parallel``,
         ``across_coil`` [F] (zeros without tuning).
-    pair_efficiency : ndarray, shape (n_rx,)
-        Maximum efficiency of the TX with each RX alone, the other RX removed [1].
+    pair_direct : ndarray, shape (n_rx,)
+        ``pair_direct`` (:mod:`wptskin.link.measures`): the maximum efficiency of the TX
+        with each RX alone, the TX port driven, the other RX removed [1].
     pair_load : ndarray, shape (n_rx,), complex
         The optimal load at each RX's port (after its tuning capacitor) for that [ohm].
-    joint_efficiency : float
-        Maximum total efficiency into all RX together, loads jointly optimal [1].
+    joint_direct : float
+        ``joint_direct``: the maximum total efficiency into all RX together, the TX port
+        driven, loads jointly optimal [1].
     joint_loads : ndarray, shape (n_rx,), complex
         Those optimal loads [ohm].
     joint_split : ndarray, shape (n_rx,)
         How the delivered power divides between the RX at that optimum [1].
-    loop_pair_efficiency : ndarray or None
-        With a drive loop: the maximum efficiency from the loop through the resonant TX
-        to each RX alone [1].
-    loop_joint_efficiency : float or None
-        With a drive loop: the maximum total efficiency from the loop to all RX [1].
+    pair_loop : ndarray or None
+        ``pair_loop``, with a drive loop: the maximum efficiency from the loop through
+        the resonant TX to each RX alone [1]; None without a drive loop.
+    joint_loop : float or None
+        ``joint_loop``, with a drive loop: the maximum total efficiency from the loop to
+        all RX [1]; None without a drive loop.
     load_efficiency : float or None
         Efficiency with every RX loaded by the design's load resistance [1] (from the
         drive loop when there is one).
@@ -150,18 +153,18 @@ class LinkSummary(Display):
         efficiency with the rounded ones at the same (exact-optimal) loads [1].
     """
 
-    _display_fields = ("joint_efficiency", "loop_joint_efficiency", "pair_efficiency",
-                       "loop_pair_efficiency", "pair_load", "band", "rounding_cost")
+    _display_fields = ("joint_direct", "joint_loop", "pair_direct", "pair_loop",
+                       "pair_load", "band", "rounding_cost")
 
     parameters: CoilParameters
     capacitances: dict
-    pair_efficiency: np.ndarray
+    pair_direct: np.ndarray
     pair_load: np.ndarray
-    joint_efficiency: float
+    joint_direct: float
     joint_loads: np.ndarray
     joint_split: np.ndarray
-    loop_pair_efficiency: np.ndarray | None
-    loop_joint_efficiency: float | None
+    pair_loop: np.ndarray | None
+    joint_loop: float | None
     load_efficiency: float | None
     load_split: np.ndarray | None
     input_impedance: complex | None
@@ -171,10 +174,23 @@ class LinkSummary(Display):
     rounding_cost: float | None
 
     @property
-    def best_joint_efficiency(self) -> float:
-        """The joint maximum of the way the design is driven: through its loop, if any [1]."""
-        return (self.loop_joint_efficiency if self.loop_joint_efficiency is not None
-                else self.joint_efficiency)
+    def joint_as_driven(self) -> float:
+        """The joint maximum of the way the design is driven [1].
+
+        ``joint_loop`` if the design has a drive loop, else ``joint_direct``
+        (:func:`wptskin.link.measures.default_measure`).
+        """
+        return self.joint_loop if self.joint_loop is not None else self.joint_direct
+
+    # The old names, deprecated (one name per measure, issue 18); kept one release.
+    pair_efficiency = deprecated_alias("LinkSummary", "pair_efficiency", "pair_direct")
+    joint_efficiency = deprecated_alias("LinkSummary", "joint_efficiency", "joint_direct")
+    loop_pair_efficiency = deprecated_alias("LinkSummary", "loop_pair_efficiency",
+                                            "pair_loop")
+    loop_joint_efficiency = deprecated_alias("LinkSummary", "loop_joint_efficiency",
+                                             "joint_loop")
+    best_joint_efficiency = deprecated_alias("LinkSummary", "best_joint_efficiency",
+                                             "joint_as_driven")
 
 
 def link_summary(design: Design, link: Link | None = None, *,
@@ -246,12 +262,12 @@ def link_summary(design: Design, link: Link | None = None, *,
         rounding = float(ideal.efficiency) - float(rounded.efficiency)
     return LinkSummary(
         parameters=params, capacitances=link.capacitances(),
-        pair_efficiency=np.array([float(p.efficiency) for p in pairs]),
+        pair_direct=np.array([float(p.efficiency) for p in pairs]),
         pair_load=np.array([complex(p.load) for p in pairs]),
-        joint_efficiency=float(joint.efficiency),
+        joint_direct=float(joint.efficiency),
         joint_loads=np.asarray(joint.loads, dtype=complex),
         joint_split=np.asarray(joint.power_split, dtype=float),
-        loop_pair_efficiency=loop_pairs, loop_joint_efficiency=loop_joint,
+        pair_loop=loop_pairs, joint_loop=loop_joint,
         load_efficiency=load_eff, load_split=load_split, input_impedance=z_in, band=band,
         band_frequency=band_f, band_efficiency=band_eta, rounding_cost=rounding)
 

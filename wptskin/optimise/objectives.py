@@ -94,7 +94,7 @@ def _gait_efficiencies(design: Design, steps: int) -> np.ndarray:
     if isinstance(steps, bool) or not isinstance(steps, int | np.integer) or steps < 1:
         raise InputError(f"`steps` must be a whole number of at least 1; got {steps!r}.")
     _, results = gait_series(design, int(steps))
-    return np.array([r.joint_max_efficiency for r in results], dtype=float)
+    return np.array([r.joint_as_driven for r in results], dtype=float)
 
 
 def worst_gait_efficiency(design: Design, steps: int = 8) -> float:

@@ -265,7 +265,8 @@ def bending_figure(rows, design, marks: Sequence[Mark] = (), *, fig=None) -> Fig
     Returns
     -------
     matplotlib.figure.Figure
-        On the top wall: (a) maximum (matched) and fixed-tuning total efficiency vs
+        On the top wall: (a) maximum (matched: ``joint_loop``, or ``joint_direct``
+        without a drive loop) and fixed-tuning (``fixed_efficiency``) total efficiency vs
         radius [cm], the straight body as a line, the axis zoomed to the curves and the
         marks (:func:`~wptskin.report.study_figures.zoom_efficiency`); (b) the change of
         L_TX [%]. On a side wall: (a) the same with the wall on the convex side of the
@@ -280,7 +281,8 @@ def bending_figure(rows, design, marks: Sequence[Mark] = (), *, fig=None) -> Fig
     fig = figure_or_new(fig, (15 if on_wall else 10, 4))
     panels = [fig.add_subplot(1, len(sides) + 1, i + 1) for i in range(len(sides) + 1)]
     effs, ind = panels[:-1], panels[-1]
-    shown = [100 * straight.joint_max_efficiency]
+    drive = "loop" if design.drive_loop is not None else "direct"
+    shown = [100 * straight.joint_as_driven]
     for eff, side in zip(effs, sides, strict=True):
         prefix = "" if side is None else f", {side}"
         for shape, marker, colour in (("C", "o", "C0"), ("S", "s", "C1")):
@@ -288,27 +290,27 @@ def bending_figure(rows, design, marks: Sequence[Mark] = (), *, fig=None) -> Fig
             if not picked:
                 continue
             radius = [x for x, _ in picked]
-            matched = [100 * r.result.joint_max_efficiency for _, r in picked]
+            matched = [100 * r.result.joint_as_driven for _, r in picked]
             line, = eff.plot(radius, matched, marker=marker, color=colour,
-                             label=f"{shape}{prefix}: matched maximum")
+                             label=f"{shape}{prefix}: matched maximum (joint_{drive})")
             shown += matched
             if picked[0][1].result.fixed_efficiency is not None:
                 fixed = [100 * r.result.fixed_efficiency for _, r in picked]
                 eff.plot(radius, fixed, ls="--", marker=marker, color=line.get_color(),
                          label=f"{shape}{prefix}: capacitors and loads of the straight body")
                 shown += fixed
-            if on_wall and picked[0][1].result.pair_direct_efficiency is not None:
-                lowest = [100 * np.min(r.result.pair_direct_efficiency) for _, r in picked]
+            if on_wall and picked[0][1].result.pair_direct is not None:
+                lowest = [100 * np.min(r.result.pair_direct) for _, r in picked]
                 eff.plot(radius, lowest, ls=":", marker=marker, color=line.get_color(),
                          label=f"{shape}{prefix}: lowest RX alone, TX driven (pair_direct)")
                 shown += lowest
             ind.plot(radius, [100 * (r.result.tx_inductance / straight.tx_inductance - 1)
                               for _, r in picked], marker=marker, color=colour,
                      ls="--" if side == "concave" else "-", label=f"{shape}{prefix}")
-        eff.axhline(100 * straight.joint_max_efficiency, color="0.4", lw=0.8, ls=":",
-                    label="straight")
-        if on_wall and straight.pair_direct_efficiency is not None:
-            shown.append(100 * np.min(straight.pair_direct_efficiency))
+        eff.axhline(100 * straight.joint_as_driven, color="0.4", lw=0.8, ls=":",
+                    label=f"straight (joint_{drive})")
+        if on_wall and straight.pair_direct is not None:
+            shown.append(100 * np.min(straight.pair_direct))
     for eff in effs:
         shown += draw_marks(eff, marks)
     for k, (eff, side) in enumerate(zip(effs, sides, strict=True)):
@@ -350,19 +352,21 @@ def gait_figure(phases, results, design, *, fig=None) -> Figure:
     Returns
     -------
     matplotlib.figure.Figure
-        (a) k(t) per RX; (b) the maximum efficiency per RX and the total, with the
-        fixed-tuning total dashed.
+        (a) k(t) per RX; (b) the maximum efficiency per RX (``pair_loop``, or
+        ``pair_direct`` without a drive loop) and the total (``joint_loop`` or
+        ``joint_direct``), with the fixed-tuning total (``fixed_efficiency``) dashed.
     """
     fig = figure_or_new(fig, (10, 4))
     kax, eax = fig.add_subplot(1, 2, 1), fig.add_subplot(1, 2, 2)
     k = np.array([r.coupling for r in results])
-    eta = np.array([r.max_efficiency for r in results])
+    eta = np.array([r.pair_as_driven for r in results])
     deg = np.degrees(phases)
+    drive = "loop" if design.drive_loop is not None else "direct"
     for i, unit in enumerate(design.units):
         kax.plot(deg, k[:, i], marker=".", label=unit.name)
-        eax.plot(deg, 100 * eta[:, i], marker=".", label=f"{unit.name} alone")
-    eax.plot(deg, [100 * r.joint_max_efficiency for r in results], color="k",
-             label="all RX, matched")
+        eax.plot(deg, 100 * eta[:, i], marker=".", label=f"{unit.name} alone (pair_{drive})")
+    eax.plot(deg, [100 * r.joint_as_driven for r in results], color="k",
+             label=f"all RX, matched (joint_{drive})")
     if results[0].fixed_efficiency is not None:
         eax.plot(deg, [100 * r.fixed_efficiency for r in results], color="k", ls="--",
                  label="all RX, straight-body tuning")

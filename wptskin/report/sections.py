@@ -57,14 +57,14 @@ def _summary(memo: SharedResults) -> Section:
 
     design, summary = memo.design, memo.summary
     rows = [["maximum efficiency, all RX, TX driven directly (joint_direct)",
-             _pct(summary.joint_efficiency)]]
-    for unit, eta in zip(design.units, summary.pair_efficiency, strict=True):
+             _pct(summary.joint_direct)]]
+    for unit, eta in zip(design.units, summary.pair_direct, strict=True):
         rows.append([f"maximum efficiency, {unit.name} alone, TX driven directly "
                      "(pair_direct)", _pct(eta)])
-    if summary.loop_joint_efficiency is not None:
+    if summary.joint_loop is not None:
         rows.append(["maximum efficiency, all RX, through the drive loop (joint_loop)",
-                     _pct(summary.loop_joint_efficiency)])
-        for unit, eta in zip(design.units, summary.loop_pair_efficiency, strict=True):
+                     _pct(summary.joint_loop)])
+        for unit, eta in zip(design.units, summary.pair_loop, strict=True):
             rows.append([f"maximum efficiency, {unit.name} alone, through the drive loop "
                          "(pair_loop)", _pct(eta)])
     if summary.load_efficiency is not None:

@@ -56,8 +56,12 @@ class Row:
 
     @property
     def key(self) -> str:
-        """The JSON key: the label in lower case, other characters as underscores."""
-        return re.sub(r"[^a-z0-9]+", "_", self.label.lower())
+        """The JSON key: the label in lower case, other characters as underscores.
+
+        Those at the ends are dropped: ``"max efficiency alone (pair_direct)"`` is
+        ``"max_efficiency_alone_pair_direct"``.
+        """
+        return re.sub(r"[^a-z0-9]+", "_", self.label.lower()).strip("_")
 
 
 @dataclass(frozen=True)
@@ -207,15 +211,15 @@ def link_table(summary: LinkSummary, design: Design) -> Table:
     pair, joint = _clean(summary.pair_load), _clean(summary.joint_loads)
     rows = [Row("k to TX", "", tuple(k)),
             Row("k2Q1Q2", "", tuple(k**2 * q[0] * q[rx])),
-            Row("max efficiency alone", "percent", tuple(summary.pair_efficiency)),
+            Row("max efficiency alone (pair_direct)", "percent", tuple(summary.pair_direct)),
             Row("optimal load R alone", "ohm", tuple(pair.real)),
             Row("optimal load X alone", "ohm", tuple(pair.imag)),
             Row("optimal load R joint", "ohm", tuple(joint.real)),
             Row("optimal load X joint", "ohm", tuple(joint.imag)),
             Row("power share joint", "percent", tuple(summary.joint_split))]
-    if summary.loop_pair_efficiency is not None:
-        rows.insert(3, Row("max efficiency alone via drive loop", "percent",
-                           tuple(summary.loop_pair_efficiency)))
+    if summary.pair_loop is not None:
+        rows.insert(3, Row("max efficiency alone via drive loop (pair_loop)", "percent",
+                           tuple(summary.pair_loop)))
     if summary.load_efficiency is not None:
         rows.append(Row("power share at load", "percent", tuple(summary.load_split)))
     caps = summary.capacitances
@@ -224,12 +228,12 @@ def link_table(summary: LinkSummary, design: Design) -> Table:
                                     "via drive loop: pair_loop; joint: joint_direct, "
                                     "joint_loop",)),
              Row("frequency", "MHz", (p.frequency,)),
-             Row("max efficiency joint", "percent", (summary.joint_efficiency,))]
-    if summary.loop_joint_efficiency is not None:
-        notes += [Row("max efficiency joint via drive loop", "percent",
-                      (summary.loop_joint_efficiency,)),
+             Row("max efficiency all RX (joint_direct)", "percent", (summary.joint_direct,))]
+    if summary.joint_loop is not None:
+        notes += [Row("max efficiency all RX via drive loop (joint_loop)", "percent",
+                      (summary.joint_loop,)),
                   Row("drive loop cost in efficiency points", POINTS,
-                      (summary.joint_efficiency - summary.loop_joint_efficiency,))]
+                      (summary.joint_direct - summary.joint_loop,))]
     if summary.load_efficiency is not None:
         notes += [Row("load resistance", "ohm", (design.load_resistance,)),
                   Row("efficiency at load", "percent", (summary.load_efficiency,)),
@@ -376,21 +380,21 @@ def study_table(names, results, design: Design, title: str) -> Table:
                 tuple(r.tx_inductance / ref.tx_inductance - 1 for r in results))]
     for i, unit in enumerate(design.units):
         rows.append(Row(f"k {unit.name}", "", tuple(r.coupling[i] for r in results)))
+    loop = "loop" if design.drive_loop else "direct"
     for i, unit in enumerate(design.units):
-        rows.append(Row(f"max efficiency {unit.name} alone", "percent",
-                        tuple(r.max_efficiency[i] for r in results)))
-    rows.append(Row("max efficiency all RX", "percent",
-                    tuple(r.joint_max_efficiency for r in results)))
-    if ref.pair_direct_efficiency is not None and (design.drive_loop is not None):
-        rows.append(Row("lowest RX alone, TX driven directly", "percent",
-                        tuple(float(np.min(r.pair_direct_efficiency)) for r in results)))
+        rows.append(Row(f"max efficiency {unit.name} alone (pair_{loop})", "percent",
+                        tuple(r.pair_as_driven[i] for r in results)))
+    rows.append(Row(f"max efficiency all RX (joint_{loop})", "percent",
+                    tuple(r.joint_as_driven for r in results)))
+    if ref.pair_direct is not None and (design.drive_loop is not None):
+        rows.append(Row("lowest RX alone, TX driven directly (pair_direct)", "percent",
+                        tuple(float(np.min(r.pair_direct)) for r in results)))
     if ref.fixed_efficiency is not None:
         rows.append(Row("efficiency with straight-body tuning", "percent",
                         tuple(r.fixed_efficiency for r in results)))
         rows.append(Row("lost to fixed tuning", POINTS,
-                        tuple(r.joint_max_efficiency - r.fixed_efficiency
+                        tuple(r.joint_as_driven - r.fixed_efficiency
                               for r in results)))
-    loop = "loop" if design.drive_loop else "direct"
     measures = (f"each unit alone: pair_{loop} (matched); all RX: joint_{loop} (matched); "
                 + ("lowest RX alone: pair_direct; " if design.drive_loop else "")
                 + f"straight-body tuning: joint_{loop} with the straight body's capacitors "
@@ -474,16 +478,16 @@ def metal_table(effects, design: Design) -> Table:
                         tuple(e.resonance_shift[i] for e in effects)))
     for i, unit in enumerate(design.units):
         rows.append(Row(f"k {unit.name}", "", tuple(e.coupling[i] for e in effects)))
-    rows.append(Row("max efficiency all RX", "percent",
-                    tuple(e.max_efficiency for e in effects)))
+    loop = "loop" if design.drive_loop else "direct"
+    rows.append(Row(f"max efficiency all RX (joint_{loop})", "percent",
+                    tuple(e.joint_as_driven for e in effects)))
     rows.append(Row("efficiency at the loads without metal", "percent",
                     tuple(e.fixed_efficiency for e in effects)))
     rows.append(Row("efficiency drop", POINTS,
-                    tuple(ref.max_efficiency - e.max_efficiency for e in effects)))
+                    tuple(ref.joint_as_driven - e.joint_as_driven for e in effects)))
     notes = (Row("file", None, (design.source or "",)),
-             Row("measure", None, (f"joint_{'loop' if design.drive_loop else 'direct'} "
-                                   "(fixed): all RX, the capacitors of the metal-free "
-                                   "body",)),
+             Row("measure", None, (f"joint_{loop} (fixed): all RX, the capacitors of the "
+                                   "metal-free body",)),
              Row("frequency", "MHz", (design.frequency,)),
              Row("objects", None, (", ".join(f"{m.name} ({m.kind}, {m.conductor.name})"
                                              for m in design.metal) or "none",)))
@@ -498,7 +502,8 @@ def ferrite_table(rows, design: Design, height: float) -> Table:
     ----------
     rows : list of (str, float)
         From :func:`wptskin.link.environment.ferrite_study`: each case's name and the
-        maximum efficiency into all RX [1].
+        maximum efficiency into all RX [1] (``joint_loop``, or ``joint_direct`` without a
+        drive loop).
     design : Design
         The design.
     height : float
@@ -512,7 +517,8 @@ def ferrite_table(rows, design: Design, height: float) -> Table:
     return Table(f"{design.name}: a stainless plane {100 * height:g} cm above the TX, and "
                  "ferrite sheets on it (layered half-space model)",
                  tuple(name for name, _ in rows),
-                 (Row("max efficiency all RX", "percent", tuple(e for _, e in rows)),))
+                 (Row(f"max efficiency all RX (joint_{'loop' if design.drive_loop else 'direct'})",
+                      "percent", tuple(e for _, e in rows)),))
 
 
 def pipe_table(rows, design: Design) -> Table:
@@ -522,7 +528,7 @@ def pipe_table(rows, design: Design) -> Table:
     ----------
     rows : list of (float, float, float)
         From :func:`wptskin.link.environment.pipe_study`: radius [m], height [m] and the
-        efficiency drop [1] of each case.
+        drop of ``joint_as_driven`` [1] of each case.
     design : Design
         The design.
 
@@ -533,7 +539,8 @@ def pipe_table(rows, design: Design) -> Table:
     """
     return Table(f"{design.name}: efficiency drop caused by the pipe",
                  tuple(f"r {100 * r:g} cm, h {100 * h:g} cm" for r, h, _ in rows),
-                 (Row("drop", POINTS, tuple(d for _, _, d in rows)),))
+                 (Row(f"drop of joint_{'loop' if design.drive_loop else 'direct'}", POINTS,
+                      tuple(d for _, _, d in rows)),))
 
 
 def reference_table(params: CoilParameters, design: Design, reference: Reference) -> Table:

@@ -224,23 +224,29 @@ def fitting_json(study) -> dict:
             "units": {"rmse": "m"}}
 
 
-def worst_posture_line(results) -> str:
+def worst_posture_line(results, design) -> str:
     """The lowest efficiency over a series of postures (a gait), of all RX and of one.
 
     Parameters
     ----------
     results : sequence of PostureResult
         One per posture.
+    design : Design
+        The design (driven through its drive loop, if it has one).
 
     Returns
     -------
     str
-        "worst: X % (all RX), Y % (one RX alone)": the lowest joint maximum efficiency and
-        the lowest maximum efficiency of any RX alone.
+        "worst: X % (all RX, joint_loop), Y % (one RX alone, pair_loop)": the lowest
+        ``joint_as_driven`` and the lowest ``pair_as_driven`` of any RX
+        (:class:`~wptskin.link.bending.PostureResult`), named by their measures
+        (``_direct`` for a design without a drive loop).
     """
-    worst = min(results, key=lambda r: r.joint_max_efficiency)
-    return (f"worst: {100 * worst.joint_max_efficiency:.2f} % (all RX), "
-            f"{100 * min(r.max_efficiency.min() for r in results):.2f} % (one RX alone)")
+    worst = min(results, key=lambda r: r.joint_as_driven)
+    drive = "loop" if design.drive_loop is not None else "direct"
+    return (f"worst: {100 * worst.joint_as_driven:.2f} % (all RX, joint_{drive}), "
+            f"{100 * min(r.pair_as_driven.min() for r in results):.2f} % (one RX alone, "
+            f"pair_{drive})")
 
 
 def field_lines(design, at_rx) -> list[str]:
@@ -526,19 +532,21 @@ def sweep_summary_lines(name: str, grid, ds) -> list[str]:
     Returns
     -------
     list of str
-        The number of cases and the grid's shape; the highest ``joint_efficiency`` [%]
-        and the parameters there (SI), if swept; the number of failed cases, if any.
+        The number of cases and the grid's shape; the highest joint efficiency [%] (the
+        output ``joint_loop`` if the dataset has it, else ``joint_direct``) and the
+        parameters there (SI), if swept; the number of failed cases, if any.
     """
     lines = [f"{name}: {len(grid)} cases ({grid.kind}: "
              + " x ".join(f"{n} ({len(v)})" for n, v in zip(grid.names, grid.values,
                                                              strict=True)) + ")"]
-    if "joint_efficiency" in ds:
-        eta = ds["joint_efficiency"]
+    joint = next((name for name in ("joint_loop", "joint_direct") if name in ds), None)
+    if joint is not None:
+        eta = ds[joint]
         best = np.unravel_index(int(np.nanargmax(eta.values)), eta.shape)
         where = ", ".join(f"{d} = {float(ds[d].values[i]):g}"
                           for d, i in zip(eta.dims, best, strict=True) if d in ds.coords)
-        lines.append(f"best joint efficiency {100 * float(np.nanmax(eta.values)):.2f} % at "
-                     f"{where} (SI)")
+        lines.append(f"best joint efficiency ({joint}) "
+                     f"{100 * float(np.nanmax(eta.values)):.2f} % at {where} (SI)")
     if ds.attrs.get("failed_cases"):
         lines.append(f"{ds.attrs['failed_cases']} cases failed (NaN; see the `error` "
                      "variable)")

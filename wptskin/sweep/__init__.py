@@ -6,7 +6,7 @@ Typical use::
     ds = run_sweep("coil_designs/kanada2025.toml",
                    cartesian({"tx.width": ["2 cm", "4 cm"], "distance": ["1 cm", "2 cm"]}),
                    checkpoint="sweep.ckpt")
-    ds.joint_efficiency.sel({"tx.width": 0.04})
+    ds.joint_loop.sel({"tx.width": 0.04})
     save_sweep(ds, "sweep.nc")
 
 - :mod:`~wptskin.sweep.parameters`: the sweepable parameters and :func:`apply_parameters`;

@@ -15,16 +15,18 @@ The default outputs (:data:`OUTPUTS`), from :func:`wptskin.link.link_summary`:
 - ``tx_resistance``, ``rx_resistance`` [ohm], ``()``: AC resistances with skin and
   proximity effect, calibration applied;
 - ``coupling`` [1], ``("unit",)``: k between the TX and each RX;
-- ``pair_efficiency`` [1], ``("unit",)``: maximum efficiency of the TX with each RX
-  alone, the measure ``pair_direct`` (:mod:`wptskin.link.measures`);
-- ``joint_efficiency`` [1], ``()``: the maximum total efficiency into all RX together,
-  ``joint_loop`` if the design has a drive loop, else ``joint_direct``
-  (:attr:`~wptskin.link.LinkSummary.best_joint_efficiency`);
-- ``loop_pair_efficiency`` [1], ``("unit",)``: only for designs with a drive loop, the
-  maximum efficiency from the loop through the resonant TX to each RX alone
-  (``pair_loop``).
+- ``pair_direct`` [1], ``("unit",)``: the maximum efficiency of the TX with each RX
+  alone, the TX port driven (the measure ``pair_direct`` of :mod:`wptskin.link.measures`);
+- ``joint_direct`` [1], ``()``: the maximum total efficiency into all RX together, the
+  TX port driven (``joint_direct``);
+- ``pair_loop`` [1], ``("unit",)``: only for designs with a drive loop, the maximum
+  efficiency from the loop through the resonant TX to each RX alone (``pair_loop``);
+- ``joint_loop`` [1], ``()``: only for designs with a drive loop, the maximum total
+  efficiency from the loop into all RX together (``joint_loop``).
 
-Each variable's ``long_name`` names its measure.
+Each output is named by its measure, as :class:`~wptskin.link.LinkSummary`'s attributes
+are. The names before that (:data:`RENAMED_OUTPUTS`) are accepted one more release, with
+a :class:`DeprecationWarning` (:func:`renamed_output`).
 """
 
 from __future__ import annotations
@@ -34,25 +36,66 @@ import numpy as np
 from wptskin.design import Design
 from wptskin.link import link_summary
 
-__all__ = ["OUTPUTS", "OUTPUT_INFO", "evaluate_design"]
+__all__ = ["OUTPUTS", "OUTPUT_INFO", "LOOP_OUTPUTS", "RENAMED_OUTPUTS", "renamed_output",
+           "evaluate_design"]
 
 #: Unit, dimensions and long name of each default output.
 OUTPUT_INFO: dict[str, tuple[str, tuple, str]] = {
     "tx_inductance": ("H", (), "TX self-inductance"),
     "rx_inductance": ("H", (), "RX self-inductance"),
     "coupling": ("1", ("unit",), "coupling coefficient TX-RX"),
-    "pair_efficiency": ("1", ("unit",), "maximum efficiency of the TX with each RX alone "
-                        "(pair_direct)"),
-    "joint_efficiency": ("1", (), "maximum total efficiency into all RX (joint_loop with a "
-                         "drive loop, else joint_direct)"),
+    "pair_direct": ("1", ("unit",), "pair_direct: maximum efficiency of the TX with each "
+                    "RX alone, TX port driven"),
+    "joint_direct": ("1", (), "joint_direct: maximum total efficiency into all RX, TX port "
+                     "driven"),
     "tx_resistance": ("ohm", (), "TX AC resistance"),
     "rx_resistance": ("ohm", (), "RX AC resistance"),
-    "loop_pair_efficiency": ("1", ("unit",), "maximum efficiency from the drive loop to "
-                             "each RX alone (pair_loop)"),
+    "pair_loop": ("1", ("unit",), "pair_loop: maximum efficiency from the drive loop to "
+                  "each RX alone"),
+    "joint_loop": ("1", (), "joint_loop: maximum total efficiency from the drive loop "
+                   "into all RX"),
 }
 
-#: The names of the default outputs (``loop_pair_efficiency`` only with a drive loop).
+#: The names of the default outputs (:data:`LOOP_OUTPUTS` only with a drive loop).
 OUTPUTS: tuple[str, ...] = tuple(OUTPUT_INFO)
+
+#: The outputs only a design with a drive loop has.
+LOOP_OUTPUTS: tuple[str, ...] = ("pair_loop", "joint_loop")
+
+#: The output names before one name per measure, deprecated (kept one release), and
+#: their new names; ``joint_efficiency`` was the joint measure as the design is driven.
+RENAMED_OUTPUTS = {"pair_efficiency": "pair_direct", "loop_pair_efficiency": "pair_loop",
+                   "joint_efficiency": "joint_loop with a drive loop, else joint_direct"}
+
+
+def renamed_output(name: str, design: Design | None) -> str:
+    """The output name for ``name``: itself, or the new name of a deprecated one.
+
+    Parameters
+    ----------
+    name : str
+        An output name, new or of :data:`RENAMED_OUTPUTS`.
+    design : Design or None
+        The design swept (``joint_efficiency`` becomes ``joint_loop`` if it has a drive
+        loop, else ``joint_direct``); None will do for the other names.
+
+    Returns
+    -------
+    str
+        The name of :data:`OUTPUTS` (an unknown name is returned as it is). No warning:
+        the callers warn, naming where the old name was written.
+
+    Examples
+    --------
+    >>> from wptskin.iotools import read_design
+    >>> renamed_output("joint_efficiency", read_design("coil_designs/kanada2025.toml"))
+    'joint_loop'
+    >>> renamed_output("pair_efficiency", read_design("coil_designs/kanada2025.toml"))
+    'pair_direct'
+    """
+    if name == "joint_efficiency":
+        return "joint_loop" if design.drive_loop is not None else "joint_direct"
+    return RENAMED_OUTPUTS.get(name, name)
 
 
 def evaluate_design(design: Design) -> dict[str, tuple]:
@@ -67,13 +110,13 @@ def evaluate_design(design: Design) -> dict[str, tuple]:
     -------
     dict of str to (float or ndarray, str, tuple of str)
         ``{name: (value [SI], unit, dims)}`` for the names of :data:`OUTPUTS`, in that
-        order; ``loop_pair_efficiency`` only if the design has a drive loop.
+        order; :data:`LOOP_OUTPUTS` only if the design has a drive loop.
 
     Examples
     --------
     >>> from wptskin.iotools import read_design
     >>> out = evaluate_design(read_design("coil_designs/kanada2025.toml"))
-    >>> out["coupling"][1:], out["joint_efficiency"][1:]
+    >>> out["coupling"][1:], out["joint_loop"][1:]
     (('1', ('unit',)), ('1', ()))
     """
     summary = link_summary(design, band=False)  # no output needs the band
@@ -84,12 +127,13 @@ def evaluate_design(design: Design) -> dict[str, tuple]:
         "tx_inductance": float(p.inductance[0, 0]),
         "rx_inductance": float(p.inductance[rx[0], rx[0]]),
         "coupling": coupling[0, rx],
-        "pair_efficiency": np.asarray(summary.pair_efficiency, dtype=float),
-        "joint_efficiency": float(summary.best_joint_efficiency),
+        "pair_direct": np.asarray(summary.pair_direct, dtype=float),
+        "joint_direct": float(summary.joint_direct),
         "tx_resistance": float(p.resistance[0]),
         "rx_resistance": float(p.resistance[rx[0]]),
     }
-    if summary.loop_pair_efficiency is not None:
-        values["loop_pair_efficiency"] = np.asarray(summary.loop_pair_efficiency, dtype=float)
+    if summary.pair_loop is not None:
+        values["pair_loop"] = np.asarray(summary.pair_loop, dtype=float)
+        values["joint_loop"] = float(summary.joint_loop)
     return {name: (value, OUTPUT_INFO[name][0], OUTPUT_INFO[name][1])
             for name, value in values.items()}

@@ -11,13 +11,16 @@ A sweep file is TOML with a ``[sweep]`` table::
     [sweep]
     design = "kanada2025.toml"        # relative to the sweep file
     kind = "cartesian"                 # or "zipped"; default cartesian
-    outputs = ["joint_efficiency", "coupling"]   # optional, default all
+    outputs = ["joint_loop", "coupling"]   # optional, default all
 
     [sweep.parameters]
     "tx.width" = ["2 cm", "3 cm", "4 cm"]
     distance = { start = "0.5 cm", stop = "2 cm", num = 4 }
 
-In a file, dimensional values must carry their unit, as in design files.
+In a file, dimensional values must carry their unit, as in design files. The output
+names before one name per measure (:data:`wptskin.sweep.evaluate.RENAMED_OUTPUTS`) are
+read one more release with a :class:`DeprecationWarning` naming the file and the new
+name.
 
 Examples
 --------
@@ -36,6 +39,7 @@ import hashlib
 import itertools
 import json
 import os
+import warnings
 from dataclasses import dataclass
 from numbers import Real
 from pathlib import Path
@@ -45,7 +49,7 @@ import numpy as np
 from wptskin.errors import InputError
 from wptskin.iotools import schema as s
 from wptskin.iotools.toml_file import convert, parse_toml, read_bytes
-from wptskin.sweep.evaluate import OUTPUTS
+from wptskin.sweep.evaluate import OUTPUTS, RENAMED_OUTPUTS, renamed_output
 from wptskin.sweep.parameters import parameter_dimension
 from wptskin.units import to_si
 
@@ -298,7 +302,7 @@ SWEEP_SCHEMA = s.Table({
     "sweep": s.Table({
         "design": s.Text(),
         "kind": s.Choice(KINDS, default="cartesian"),
-        "outputs": s.List(s.Choice(OUTPUTS), required=False),
+        "outputs": s.List(s.Choice(OUTPUTS + tuple(RENAMED_OUTPUTS)), required=False),
         "parameters": _ParameterTable(),
     }),
 })
@@ -319,7 +323,9 @@ def read_sweep(source) -> tuple[Path, Grid, tuple | None]:
     grid : Grid
         The cases.
     outputs : tuple of str or None
-        The outputs asked for (:data:`wptskin.sweep.evaluate.OUTPUTS`); None: all.
+        The outputs asked for (:data:`wptskin.sweep.evaluate.OUTPUTS`); None: all. A
+        deprecated name is given as its new one (``joint_efficiency`` as ``joint_loop``
+        if the design has a drive loop, else ``joint_direct``: the design is read).
 
     Raises
     ------
@@ -329,6 +335,11 @@ def read_sweep(source) -> tuple[Path, Grid, tuple | None]:
         zipped parameters of different lengths; ``path`` and ``line`` locate the key.
     FileFormatError
         If the file is not UTF-8 TOML.
+
+    Warns
+    -----
+    DeprecationWarning
+        For an output of :data:`~wptskin.sweep.evaluate.RENAMED_OUTPUTS`.
     """
     data, path = read_bytes(source, "the sweep file")
     doc, lines = parse_toml(data, path)
@@ -361,4 +372,24 @@ def read_sweep(source) -> tuple[Path, Grid, tuple | None]:
     design = doc["sweep"]["design"]
     if not os.path.isabs(design) and path not in ("<string>", "<stream>"):
         design = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(path)), design))
+    if outputs is not None and any(name in RENAMED_OUTPUTS for name in outputs):
+        outputs = _renamed_outputs(outputs, Path(design), path,
+                                   lines.line(("sweep", "outputs")))
     return Path(design), grid, outputs
+
+
+def _renamed_outputs(outputs: tuple, design: Path, path: str, line: int | None) -> tuple:
+    """The outputs with the deprecated names replaced by the new ones, each warned of."""
+    from wptskin.iotools import read_design
+
+    swept = read_design(design) if "joint_efficiency" in outputs else None
+    new = tuple(renamed_output(name, swept) for name in outputs)
+    where = path if line is None else f"{path}:{line}"
+    for old, name in zip(outputs, new, strict=True):
+        if old != name:
+            warnings.warn(f"{where}: `sweep.outputs` names {old!r}, which is deprecated; "
+                          f"use {name!r}", DeprecationWarning, stacklevel=3)
+    if len(set(new)) != len(new):
+        raise InputError(f"`sweep.outputs` must name each output once; got {list(new)} "
+                         f"(old names renamed).", path=path, line=line)
+    return new

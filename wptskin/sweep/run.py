@@ -47,12 +47,25 @@ import xarray as xr
 import wptskin
 from wptskin import _validate
 from wptskin.design import Design, design_digest
-from wptskin.errors import FileFormatError, InputError, WptskinError, WptskinWarning
+from wptskin.errors import (
+    FileFormatError,
+    InputError,
+    WptskinError,
+    WptskinWarning,
+    warn_renamed,
+)
 from wptskin.iotools import read_design
 from wptskin.iotools.atomic import atomic_path
 from wptskin.runtime.pool import pool_context
 from wptskin.runtime.progress import progress as progress_bar
-from wptskin.sweep.evaluate import OUTPUT_INFO, OUTPUTS, evaluate_design
+from wptskin.sweep.evaluate import (
+    LOOP_OUTPUTS,
+    OUTPUT_INFO,
+    OUTPUTS,
+    RENAMED_OUTPUTS,
+    evaluate_design,
+    renamed_output,
+)
 from wptskin.sweep.grid import Grid
 from wptskin.sweep.parameters import (
     PARAMETERS,
@@ -121,16 +134,25 @@ def _check_outputs(outputs, design: Design, evaluate):
     if evaluate is evaluate_design:
         import difflib
 
+        if any(name in RENAMED_OUTPUTS for name in outputs):
+            new = tuple(renamed_output(name, design) for name in outputs)
+            for old, name in zip(outputs, new, strict=True):
+                if old != name:
+                    warn_renamed(f"run_sweep(outputs=[{old!r}])", repr(name), stacklevel=3)
+            outputs = new
+            if len(set(outputs)) != len(outputs):
+                raise InputError(f"`outputs` must be distinct output names; got "
+                                 f"{list(outputs)} (old names renamed).")
         for name in outputs:
             if name not in OUTPUTS:
                 close = difflib.get_close_matches(name, OUTPUTS, n=1, cutoff=0.6)
                 hint = f" Did you mean `{close[0]}`?" if close else ""
                 raise InputError(f"`outputs` must be among {', '.join(OUTPUTS)}; got "
                                  f"{name!r}.{hint}")
-        if "loop_pair_efficiency" in outputs and design.drive_loop is None:
-            raise InputError("`outputs` must not ask for 'loop_pair_efficiency' from a "
-                             f"design without a drive loop; design {design.name!r} has "
-                             "none.")
+        loop = [name for name in outputs if name in LOOP_OUTPUTS]
+        if loop and design.drive_loop is None:
+            raise InputError(f"`outputs` must not ask for {loop[0]!r} from a design "
+                             f"without a drive loop; design {design.name!r} has none.")
     return outputs
 
 
