@@ -17,17 +17,18 @@ Examples
 True
 
 A renamed public name stays one release as a deprecated alias (:func:`deprecated_alias`
-for an attribute, :func:`renamed_keyword` for a keyword argument) that warns with a
+for an attribute, :func:`renamed_parameter` for a keyword argument) that warns with a
 :class:`DeprecationWarning` naming the new name and returns what the new name does.
 """
 
 from __future__ import annotations
 
+import functools
 import warnings
 from os import PathLike
 
 __all__ = ["WptskinError", "InputError", "UnitError", "FileFormatError", "WptskinWarning",
-           "deprecated_alias", "renamed_keyword", "warn_renamed"]
+           "deprecated_alias", "renamed_parameter", "warn_renamed"]
 
 
 class WptskinError(Exception):
@@ -120,36 +121,42 @@ def deprecated_alias(owner: str, old: str, new: str) -> property:
     return property(get, doc=f"Deprecated alias of :attr:`{new}` (kept one release).")
 
 
-def renamed_keyword(kwargs: dict, old: str, new: str, value, function: str):
-    """The value of a renamed keyword argument, accepting the old keyword with a warning.
+def renamed_parameter(old: str, new: str):
+    """A decorator: the function takes its keyword argument ``new`` as ``old`` too, warning.
+
+    The function's signature is unchanged (its wrapper follows ``__wrapped__``); ``old``
+    is passed on as ``new`` with a :class:`DeprecationWarning` pointing at the caller.
 
     Parameters
     ----------
-    kwargs : dict
-        The function's remaining keyword arguments; ``old`` is removed from it if present.
     old, new : str
         The deprecated keyword and the one that replaces it.
-    value
-        The value passed as ``new`` (None if not given).
-    function : str
-        The function's name, for the messages.
 
-    Returns
-    -------
-    The value passed under either name.
-
-    Raises
-    ------
-    TypeError
-        If both names are given, or if ``kwargs`` holds any other keyword.
+    Examples
+    --------
+    >>> import warnings
+    >>> @renamed_parameter("mutual", "mutual_inductance")
+    ... def coupling(l1, l2, mutual_inductance):
+    ...     return mutual_inductance / (l1 * l2) ** 0.5
+    >>> with warnings.catch_warnings(record=True) as caught:
+    ...     warnings.simplefilter("always")
+    ...     k = coupling(4.0, 1.0, mutual=0.5)
+    >>> k, str(caught[0].message)
+    (0.25, '`coupling(mutual=...)` is deprecated; use `mutual_inductance=...`')
     """
-    if old in kwargs:
-        if value is not None:
-            raise TypeError(f"{function}() got both `{new}` and its deprecated name "
-                            f"`{old}`; pass `{new}` only.")
-        warn_renamed(f"{function}({old}=...)", f"{new}=", stacklevel=3)
-        value = kwargs.pop(old)
-    if kwargs:
-        raise TypeError(f"{function}() got an unexpected keyword argument "
-                        f"{next(iter(kwargs))!r}")
-    return value
+    def decorate(function):
+        name = function.__name__
+
+        @functools.wraps(function)
+        def wrapper(*args, **kwargs):
+            if old in kwargs:
+                if new in kwargs:
+                    raise TypeError(f"{name}() got both `{new}` and its deprecated name "
+                                    f"`{old}`; pass `{new}` only.")
+                warn_renamed(f"{name}({old}=...)", f"{new}=...", stacklevel=2)
+                kwargs[new] = kwargs.pop(old)
+            return function(*args, **kwargs)
+
+        return wrapper
+
+    return decorate

@@ -81,6 +81,21 @@ def test_topology_formulas_by_hand():
         L1, L2, M, F, "PP", 10.0)
 
 
+def test_topology_capacitances_takes_the_old_keyword_mutual_with_a_warning():
+    new = topology_capacitances(L1, L2, mutual_inductance=M, frequency=F, topology="PP",
+                                load_resistance=10.0)
+    with pytest.warns(DeprecationWarning) as caught:
+        old = topology_capacitances(L1, L2, mutual=M, frequency=F, topology="PP",
+                                    load_resistance=10.0)
+    assert old == new
+    assert [str(w.message) for w in caught] == [
+        "`topology_capacitances(mutual=...)` is deprecated; use `mutual_inductance=...`"]
+    assert caught[0].filename == __file__
+    with pytest.raises(TypeError, match="got both `mutual_inductance` and its deprecated"):
+        topology_capacitances(L1, L2, mutual=M, mutual_inductance=M, frequency=F,
+                              topology="SS")
+
+
 @pytest.mark.parametrize("topology", TOPOLOGIES)
 def test_input_impedance_is_real_at_resonance_for_lossless_coils(topology):
     # Wang et al.'s formulas assume lossless coils; then Z_in is real to rounding.
@@ -143,11 +158,12 @@ def test_bad_tuning_inputs():
         topology_capacitances(L1, L2, M, F, "LCC")
     with pytest.raises(InputError, match=r"`load_resistance` must be given for the PS"):
         topology_capacitances(L1, L2, M, F, "PS")
-    with pytest.raises(InputError, match=r"`mutual` must be finite with M\^2 < l_tx l_rx"):
+    with pytest.raises(InputError,
+                       match=r"`mutual_inductance` must be finite with M\^2 < l_tx l_rx"):
         topology_capacitances(L1, L2, 1.001 * np.sqrt(L1 * L2), F, "SS")
-    with pytest.raises(InputError, match=r"`mutual` must be finite \[H\]; got nan"):
+    with pytest.raises(InputError, match=r"`mutual_inductance` must be finite \[H\]; got nan"):
         topology_capacitances(L1, L2, np.nan, F, "SS")
-    with pytest.raises(InputError, match="`mutual` must be an inductance"):
+    with pytest.raises(InputError, match="`mutual_inductance` must be an inductance"):
         topology_capacitances(L1, L2, "0.17 pF", F, "SS")
     with pytest.raises(InputError, match=r"`load_resistance` must be finite and positive"):
         topology_capacitances(L1, L2, M, F, "PP", load_resistance=0.0)

@@ -132,7 +132,7 @@ def test_two_port_recovers_m_k_q_exactly():
     res = two_port(*_arrays(FREQ, _pair(FREQ)))
     assert isinstance(res, TwoPortResult)
     w = 2 * np.pi * FREQ
-    for got, want in [(res.l1, L1), (res.l2, L2), (res.mutual, M), (res.coupling, K),
+    for got, want in [(res.l1, L1), (res.l2, L2), (res.mutual_inductance, M), (res.coupling, K),
                       (res.q1, w * L1 / R1), (res.q2, w * L2 / R2)]:
         np.testing.assert_allclose(got, want, rtol=1e-12)
     assert res.asymmetry.max() < 1e-14  # skrf's Z -> S -> Z round trip

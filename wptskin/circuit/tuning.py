@@ -25,7 +25,7 @@ import numpy as np
 from wptskin import _validate
 from wptskin.circuit._checks import two_port
 from wptskin.circuit.twoport import Compensation
-from wptskin.errors import InputError, WptskinWarning
+from wptskin.errors import InputError, WptskinWarning, renamed_parameter
 
 __all__ = ["ISM_BAND", "ISM_BANDS", "IsmBand", "ism_band", "nearest_ism_band", "TOPOLOGIES",
            "E_SERIES", "CapacitorPair", "StandardCapacitance",
@@ -220,7 +220,8 @@ def parallel_capacitance(inductance, frequency, resistance=0.0) -> float | np.nd
     return inductance / (resistance**2 + (omega * inductance) ** 2)
 
 
-def topology_capacitances(l_tx, l_rx, mutual, frequency, topology,
+@renamed_parameter("mutual", "mutual_inductance")  # the old name, kept one release
+def topology_capacitances(l_tx, l_rx, mutual_inductance, frequency, topology,
                           load_resistance=None) -> CapacitorPair:
     """Primary and secondary capacitance of the SS, SP, PS and PP topologies [F].
 
@@ -228,8 +229,9 @@ def topology_capacitances(l_tx, l_rx, mutual, frequency, topology,
     ----------
     l_tx, l_rx : float or array_like
         Self-inductance of the TX (primary) and RX (secondary) coil [H], > 0.
-    mutual : float or array_like
-        Mutual inductance M [H], M^2 < L_TX L_RX (its sign does not matter).
+    mutual_inductance : float or array_like
+        Mutual inductance M [H], M^2 < L_TX L_RX (its sign does not matter). The old
+        keyword ``mutual`` is accepted one more release, with a DeprecationWarning.
     frequency : float or array_like
         Operating frequency f [Hz], > 0.
     topology : {"SS", "SP", "PS", "PP"}
@@ -287,10 +289,10 @@ def topology_capacitances(l_tx, l_rx, mutual, frequency, topology,
     topology = _validate.one_of(topology, TOPOLOGIES, "topology")
     l1 = _validate.positive_values(l_tx, "l_tx", "inductance")
     l2 = _validate.positive_values(l_rx, "l_rx", "inductance")
-    m = _validate.finite_values(mutual, "mutual", "inductance")
+    m = _validate.finite_values(mutual_inductance, "mutual_inductance", "inductance")
     if np.any(m**2 >= l1 * l2):
-        raise InputError("`mutual` must be finite with M^2 < l_tx l_rx (|k| < 1) [H]; "
-                         f"got {m!r}.")
+        raise InputError("`mutual_inductance` must be finite with M^2 < l_tx l_rx (|k| < 1) "
+                         f"[H]; got {m!r}.")
     omega = 2 * np.pi * _validate.positive_values(frequency, "frequency", "frequency")
     c_rx = 1 / (omega**2 * l2)
     if topology == "SS":

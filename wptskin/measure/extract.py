@@ -271,8 +271,8 @@ def two_port(frequency, z, *, capacitance=None, window=0.1,
         eta[ok], load[ok] = got.efficiency, got.load
     return TwoPortResult(
         frequency=freq, z11=z11, z22=z22, z12_measured=z12, z21_measured=z21, z21=zm,
-        asymmetry=asym, l1=l1, l2=l2, mutual=mutual, coupling=coupling, q1=q1, q2=q2,
-        chi=chi, stability=stability, efficiency=eta, load=load,
+        asymmetry=asym, l1=l1, l2=l2, mutual_inductance=mutual, coupling=coupling,
+        q1=q1, q2=q2, chi=chi, stability=stability, efficiency=eta, load=load,
         chi_undefined=chi_undefined, not_passive=not_passive,
         resonance1=first_zero_crossing(freq, z11.imag),
         resonance2=first_zero_crossing(freq, z22.imag), capacitance=caps,

@@ -19,6 +19,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from wptskin._display import Display
+from wptskin.errors import deprecated_alias, warn_renamed
 
 __all__ = ["OnePortResult", "SeriesResonanceFit", "TwoPortResult", "PointEstimate",
            "EFFECTIVE_INDUCTANCE"]
@@ -137,7 +138,7 @@ class TwoPortResult(Display):
         Inductances [H]: Im Z_ii / omega (the effective inductance), plus
         1 / (omega^2 C_i), the coil's, if a series capacitance C_i was taken out (see
         :func:`~wptskin.measure.extract.two_port` and ``inductance_notes``).
-    mutual : numpy.ndarray, shape (F,)
+    mutual_inductance : numpy.ndarray, shape (F,)
         M = Im Z21 / omega [H]; its sign (and that of k) follows the port orientation.
     coupling : numpy.ndarray, shape (F,)
         k = M / sqrt(L1 L2); NaN where L1 L2 <= 0.
@@ -182,7 +183,7 @@ class TwoPortResult(Display):
     asymmetry: np.ndarray
     l1: np.ndarray
     l2: np.ndarray
-    mutual: np.ndarray
+    mutual_inductance: np.ndarray
     coupling: np.ndarray
     q1: np.ndarray
     q2: np.ndarray
@@ -200,7 +201,11 @@ class TwoPortResult(Display):
 
     #: The quantities :func:`~wptskin.measure.extract.at_frequency` estimates.
     quantities = ("z11", "z22", "z21", "z12_measured", "z21_measured", "asymmetry", "l1",
-                  "l2", "mutual", "coupling", "q1", "q2", "chi", "efficiency", "load")
+                  "l2", "mutual_inductance", "coupling", "q1", "q2", "chi", "efficiency",
+                  "load")
+
+    # The old name, deprecated (one name per quantity, issue 18); kept one release.
+    mutual = deprecated_alias("TwoPortResult", "mutual", "mutual_inductance")
 
     @property
     def masked(self) -> np.ndarray:
@@ -247,4 +252,7 @@ class PointEstimate(Display):
     inductance_notes: tuple = ()
 
     def __getitem__(self, name: str):
+        if name == "mutual" and "mutual_inductance" in self.values:  # the old name
+            warn_renamed('PointEstimate["mutual"]', '["mutual_inductance"]')
+            name = "mutual_inductance"
         return self.values[name]
