@@ -161,3 +161,15 @@ def test_a_reference_in_a_design_file_and_its_checks(kanada_path):
     with pytest.raises(InputError, match=r"`reference.input_power` must be a power"):
         parse_design(base + REFERENCE.replace("efficiency = 0.42",
                                               'efficiency = 0.42\ninput_power = "7 V"'))
+
+
+def test_the_obstacle_study_runs_the_papers_sequence_with_changes(kanada):
+    assert studies.PAPER_OBSTACLE["speed"] == studies.PAPER_OBSTACLE_SPEED == 0.0076
+    with pytest.raises(TypeError):  # read-only: a change is a new mapping
+        studies.PAPER_OBSTACLE["dt"] = 1.0
+    sequence, results = studies.obstacle(kanada, duration=4.0)
+    assert sequence.times.tolist() == [0.0, 2.0, 4.0]  # the paper's dt, 2 s
+    # the held units move rearward at the paper's 0.76 cm/s
+    np.testing.assert_allclose(sequence.joints[1, 1:3] - sequence.joints[0, 1:3],
+                               [2.0 * 0.0076] * 2, rtol=1e-12)
+    assert len(results) == 3 and all(0.5 < r.joint_as_driven < 1 for r in results)

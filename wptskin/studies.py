@@ -22,12 +22,18 @@ how). The paper's ranges are those of ``coil_designs/kanada2025.toml``, written 
 - ``gait``: coupling and efficiency over a serpentine cycle;
 - ``power``: the power budget (:mod:`wptskin.power.budget`) and, with a ``[reference]`` input
   power, the supply that draws it.
+
+The paper's constants that are no design's (the obstacle-aided sequence,
+:data:`PAPER_OBSTACLE`; the serpenoid's winding angle, :data:`DEFAULT_ALPHA0`) live here
+too, and the functions below this module take them as arguments; what the paper's skin
+is (its widths, distances, radii, 7.6 W) is in ``coil_designs/kanada2025.toml``.
 """
 
 from __future__ import annotations
 
 import dataclasses
 import math
+from types import MappingProxyType
 
 import numpy as np
 
@@ -41,11 +47,35 @@ from wptskin.measure.synthetic import NON_METALS, Experiment, experiment_link, e
 
 __all__ = ["STUDIES", "width_values", "distance_values", "bending_values", "width",
            "experiments", "experiment_rows", "bending_rows", "fitting", "gait", "power",
-           "DEFAULT_ALPHA0"]
+           "obstacle", "DEFAULT_ALPHA0", "PAPER_OBSTACLE_SPEED", "PAPER_OBSTACLE"]
+
+# ---- the paper's constants ---------------------------------------------------------------
+# A. Kanada et al., "Joint-repositionable Inner-wireless Planar Snake Robot", IEEE RA-L 2025.
 
 #: Serpenoid winding angle of the fitting and gait studies unless the design sets one
 #: [rad] (Kanada et al. 2025 use 0.7 rad; Hirose's serpenoid gaits run 0.5-1.0 rad).
 DEFAULT_ALPHA0 = 0.7
+
+#: The speed of the held units in obstacle-aided locomotion [m/s]: the paper's 0.76 cm/s
+#: (section "Joint-position-based Obstacle-aided Locomotion", the demonstration of its
+#: Fig. 8b).
+PAPER_OBSTACLE_SPEED = 0.0076
+
+#: The obstacle-aided sequence that ``wptskin posture --gait obstacle`` and ``wptskin
+#: budget --gait obstacle`` run, as the keyword arguments of
+#: :func:`wptskin.link.bending.obstacle_series` and :func:`~wptskin.link.bending.
+#: obstacle_postures` (read-only; ``{**PAPER_OBSTACLE, "duration": 60.0}`` changes one):
+#:
+#: - ``angles``: theta_i of the segments at the start [rad], the middle one bent by
+#:   1.2 rad (ASSUMED: the paper's Fig. 8b shows one bent section, no angle);
+#: - ``held``: the units (j, k) whose section keeps its shape, the two repositionable
+#:   ones (the paper's three-unit robot);
+#: - ``speed``: :data:`PAPER_OBSTACLE_SPEED`;
+#: - ``duration``, ``dt``: 30 s sampled every 2 s (ASSUMED: long enough for the held
+#:   units to reach the rear and reset at 0.76 cm/s on the 60 cm body).
+PAPER_OBSTACLE = MappingProxyType({"angles": (0.0, 1.2, 0.0), "held": (1, 2),
+                                   "speed": PAPER_OBSTACLE_SPEED, "duration": 30.0,
+                                   "dt": 2.0})
 
 
 def _mm(x: float) -> float:
@@ -224,6 +254,19 @@ def gait(design: Design):
     options = design.study("gait")
     return bending.gait_series(design, steps=options.setting("steps", 16),
                                alpha0=options.setting("alpha0", DEFAULT_ALPHA0))
+
+
+def obstacle(design: Design, **changes):
+    """Coupling and efficiency during the paper's obstacle-aided sequence.
+
+    :func:`wptskin.link.bending.obstacle_series` with :data:`PAPER_OBSTACLE`, any of
+    whose items (and ``placement``, ``side_offset``, ``side``) ``changes`` replaces.
+
+    Returns
+    -------
+    (ObstacleSequence, list of PostureResult)
+    """
+    return bending.obstacle_series(design, **{**PAPER_OBSTACLE, **changes})
 
 
 def power(design: Design):

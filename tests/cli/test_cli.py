@@ -236,6 +236,14 @@ def test_budget_prints_the_waterfall_and_draws_it(tmp_path, capsys, kanada_path)
     assert set(data["units"]) == {"unit 1", "unit 2", "fixed unit"}
 
 
+def test_posture_obstacle_runs_the_papers_sequence(capsys, kanada_path):
+    assert main(["posture", str(kanada_path), "--gait", "obstacle", "--duration", "4",
+                 "--json"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    assert "obstacle-aided locomotion at 0.76 cm/s" in data["title"]
+    assert [c["name"] for c in data["coils"]] == ["0 s", "2 s", "4 s"]  # the paper's dt
+
+
 def test_budget_over_a_gait(tmp_path, capsys, kanada_path):
     out_png = tmp_path / "gait.png"
     assert main(["budget", str(kanada_path), "--gait", "obstacle", "--duration", "4", "--dt",

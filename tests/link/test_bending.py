@@ -10,6 +10,7 @@ from wptskin.link.bending import (
     posture_result,
 )
 from wptskin.posture import c_shape, straight
+from wptskin.studies import PAPER_OBSTACLE
 
 
 @pytest.fixture(scope="module")
@@ -65,7 +66,8 @@ def test_gait_cycle_and_obstacle_sequence(design):
     k = np.array([r.coupling for r in results])
     # The TX follows the body and the RX ride on the joints, so k varies little (< 2 %).
     assert np.ptp(k, axis=0).max() < 0.02 * k.max()
-    sequence, moving = obstacle_series(design, duration=20.0, dt=5.0)
+    sequence, moving = obstacle_series(design, **{**PAPER_OBSTACLE, "duration": 20.0,
+                                                  "dt": 5.0})
     assert len(moving) == len(sequence.times) == 5
     assert sequence.joints[1, 1] > sequence.joints[0, 1]  # the held shape moved rearward
     assert all(r.joint_as_driven > 0.5 for r in moving)

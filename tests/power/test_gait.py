@@ -7,6 +7,7 @@ import pytest
 
 from wptskin.errors import InputError
 from wptskin.power.gait import gait_power
+from wptskin.studies import PAPER_OBSTACLE
 
 
 @pytest.fixture(scope="module")
@@ -53,7 +54,7 @@ def test_a_weak_link_drains_the_cells_and_browns_out(design):
 
 
 def test_obstacle_gait_moves_the_units(design):
-    g = gait_power(design, "obstacle", duration=4.0, dt=2.0)
+    g = gait_power(design, "obstacle", obstacle={**PAPER_OBSTACLE, "duration": 4.0, "dt": 2.0})
     assert g.gait == "obstacle" and len(g.times) == 3
     assert g.names == ("unit 1", "unit 2", "fixed unit")
     assert np.all(g.supply_power > 0)
@@ -62,5 +63,7 @@ def test_obstacle_gait_moves_the_units(design):
 def test_bad_gait(design):
     with pytest.raises(InputError, match="`gait` must be one of"):
         gait_power(design, "walk")
+    with pytest.raises(InputError, match="`obstacle` must be given for the obstacle-aided"):
+        gait_power(design, "obstacle")
     with pytest.raises(InputError, match=r"must have a \[power\] table"):
         gait_power(dataclasses.replace(design, power=None))

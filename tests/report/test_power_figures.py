@@ -3,6 +3,7 @@ from matplotlib.figure import Figure
 from wptskin.power.budget import operating_point
 from wptskin.power.gait import gait_power
 from wptskin.report.power_figures import gait_power_figure, waterfall_figure
+from wptskin.studies import PAPER_OBSTACLE
 
 
 def test_waterfall_draws_into_the_axes_given(kanada, assert_same_drawing):
@@ -18,7 +19,8 @@ def test_waterfall_draws_into_the_axes_given(kanada, assert_same_drawing):
 
 
 def test_gait_power_figure_draws_into_the_figure_given(kanada, assert_same_drawing):
-    result = gait_power(kanada, "obstacle", duration=4.0, dt=2.0, progress=False)
+    result = gait_power(kanada, "obstacle", progress=False,
+                        obstacle={**PAPER_OBSTACLE, "duration": 4.0, "dt": 2.0})
     default = gait_power_figure(result, "t")
     outer = Figure(layout="constrained")
     _, mine = outer.subfigures(1, 2)

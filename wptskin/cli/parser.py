@@ -115,10 +115,12 @@ def parser() -> argparse.ArgumentParser:
     posture.add_argument("--gait", choices=("serpentine", "obstacle"),
                          help="one cycle of serpentine locomotion, or obstacle-aided "
                          "locomotion (a held shape moving rearward), instead of a shape")
-    posture.add_argument("--duration", type=float, default=30.0,
-                         help="obstacle-aided sequence length [s] (default 30)")
-    posture.add_argument("--dt", type=float, default=2.0,
-                         help="obstacle-aided time step [s] (default 2)")
+    posture.add_argument("--duration", type=float,
+                         help="obstacle-aided sequence length [s] (default: the paper's "
+                         "sequence, wptskin.studies.PAPER_OBSTACLE)")
+    posture.add_argument("--dt", type=float,
+                         help="obstacle-aided time step [s] (default: the paper's "
+                         "sequence's)")
     posture.add_argument("--steps", type=int, default=16, help="postures per gait cycle")
     posture.add_argument("--alpha0", type=float,
                          help="serpenoid winding angle [rad] (default: the design's "
@@ -214,9 +216,11 @@ def parser() -> argparse.ArgumentParser:
     budget.add_argument("--cycles", type=int, default=3, help="serpentine cycles")
     budget.add_argument("--period", type=float, default=8.0,
                         help="serpentine period [s] (default 8, ASSUMED)")
-    budget.add_argument("--duration", type=float, default=30.0,
-                        help="obstacle-aided sequence length [s]")
-    budget.add_argument("--dt", type=float, default=2.0, help="obstacle-aided time step [s]")
+    budget.add_argument("--duration", type=float,
+                        help="obstacle-aided sequence length [s] (default: the paper's "
+                        "sequence, wptskin.studies.PAPER_OBSTACLE)")
+    budget.add_argument("--dt", type=float,
+                        help="obstacle-aided time step [s] (default: the paper's sequence's)")
     budget.add_argument("-o", "--output", help="draw the waterfall or the gait (.png)")
     sweep = commands.add_parser(
         "sweep", help="sweep design parameters (parallel, resumable)",

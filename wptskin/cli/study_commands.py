@@ -67,11 +67,13 @@ def run_posture(args) -> dict:
         title = f"{design.name}: serpentine gait, alpha0 = {alpha0:g} rad"
         draw = (posture_figures.gait_figure, phases, results, design)
     elif args.gait == "obstacle":
-        sequence, results = bending.obstacle_series(design, duration=args.duration,
-                                                    dt=args.dt, **place, side=side)
+        from wptskin import studies
+
+        sequence, results = studies.obstacle(design, **_obstacle_changes(args), **place,
+                                             side=side)
         names = [f"{t:g} s" for t in sequence.times]
         title = (f"{design.name}: obstacle-aided locomotion at "
-                 f"{100 * bending.PAPER_OBSTACLE_SPEED:g} cm/s")
+                 f"{100 * studies.PAPER_OBSTACLE['speed']:g} cm/s")
         draw = (posture_figures.obstacle_figure, sequence)
     else:
         chain = bending.shape_chain(design, args.shape, args.radius, args.centre)
@@ -98,6 +100,12 @@ def run_posture(args) -> dict:
         text += f"\nwrote {path}"
         data["output"] = str(path)
     return {"text": text, "json": data}
+
+
+def _obstacle_changes(args) -> dict:
+    """What ``--duration`` and ``--dt`` change in the paper's obstacle-aided sequence."""
+    return {key: value for key, value in (("duration", args.duration), ("dt", args.dt))
+            if value is not None}
 
 
 def run_metal(args) -> dict:
@@ -146,8 +154,8 @@ def run_budget(args) -> dict:
         from wptskin.power.gait import gait_power
 
         result = gait_power(design, args.gait, steps=args.steps, cycles=args.cycles,
-                            period=args.period, duration=args.duration, dt=args.dt,
-                            progress=not args.json)
+                            period=args.period, progress=not args.json,
+                            obstacle={**studies.PAPER_OBSTACLE, **_obstacle_changes(args)})
         title = f"{design.name}: {args.gait} gait"
         lines = gait_power_lines(result, title)
         data = {"design": design.name, "gait": args.gait, **gait_power_json(result)}

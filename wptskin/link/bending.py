@@ -34,7 +34,7 @@ from wptskin.runtime.progress import progress
 
 __all__ = ["PostureResult", "posture_result", "fixed_tuning", "StudyRow", "bending_study",
            "gait_series", "obstacle_series", "gait_postures", "obstacle_postures",
-           "bend_centre", "shape_chain", "sequence_wall", "PAPER_OBSTACLE_SPEED"]
+           "bend_centre", "shape_chain", "sequence_wall"]
 
 
 @dataclass(frozen=True, repr=False, kw_only=True)
@@ -342,29 +342,26 @@ def gait_postures(design: Design, steps: int = 16, alpha0: float = 0.7,
     return phases, [gait_posture(phase, lengths, alpha0, quarter, 1.0) for phase in phases]
 
 
-#: The paper's speed of obstacle-aided locomotion [m/s].
-PAPER_OBSTACLE_SPEED = 0.0076
-
-
-def obstacle_series(design: Design, angles=(0.0, 1.2, 0.0), held=(1, 2),
-                    speed: float = PAPER_OBSTACLE_SPEED, duration: float = 30.0,
-                    dt: float = 2.0, placement: str | None = None, side_offset=None,
+def obstacle_series(design: Design, *, angles, held, speed: float, duration: float,
+                    dt: float, placement: str | None = None, side_offset=None,
                     side: str | None = None):
     """Coupling and efficiency while a held shape moves rearward (obstacle-aided gait).
+
+    The paper's sequence is :data:`wptskin.studies.PAPER_OBSTACLE`
+    (``obstacle_series(design, **PAPER_OBSTACLE)``, or :func:`wptskin.studies.obstacle`).
 
     Parameters
     ----------
     design : Design
         The design; its repositionable units start at their positions (the segment
         boundaries), the last (fixed) unit stays where the design puts it.
-    angles : sequence of float, optional
-        theta_i of the segments at the start [rad] (default: the middle one bent by
-        1.2 rad, the held shape).
-    held : (int, int), optional
+    angles : sequence of float
+        theta_i of the segments at the start [rad], one per segment (the design's units
+        bound them).
+    held : (int, int)
         The paper's units j < k whose section keeps its shape.
-    speed, duration, dt : float, optional
-        Speed of the held units [m/s] (the paper's 0.76 cm/s), length and time step of
-        the sequence [s].
+    speed, duration, dt : float
+        Speed of the held units [m/s], length and time step of the sequence [s].
     placement, side_offset, side
         As for :func:`gait_series`.
 
@@ -377,7 +374,8 @@ def obstacle_series(design: Design, angles=(0.0, 1.2, 0.0), held=(1, 2),
         link at each sample, the RX following their moving units. The units reset to the
         front when the moving unit comes within one RX length of the fixed unit.
     """
-    sequence, placed = obstacle_postures(design, angles, held, speed, duration, dt)
+    sequence, placed = obstacle_postures(design, angles=angles, held=held, speed=speed,
+                                         duration=duration, dt=dt)
     tuning = fixed_tuning(design) if design.tuning is not None else None
     wall = sequence_wall(design, [backbone for _, backbone in placed], placement, side)
     results = [posture_result(moved, backbone, placement, side_offset, tuning, wall=wall)
@@ -385,9 +383,8 @@ def obstacle_series(design: Design, angles=(0.0, 1.2, 0.0), held=(1, 2),
     return sequence, results
 
 
-def obstacle_postures(design: Design, angles=(0.0, 1.2, 0.0), held=(1, 2),
-                      speed: float = PAPER_OBSTACLE_SPEED, duration: float = 30.0,
-                      dt: float = 2.0):
+def obstacle_postures(design: Design, *, angles, held, speed: float, duration: float,
+                      dt: float):
     """The obstacle-aided sequence and, at each sample, (design with moved units, ArcChain).
 
     Arguments as for :func:`obstacle_series`.

@@ -118,7 +118,7 @@ def _max_current(chain, currents, k, high, tol=1e-4):
 
 
 def _samples(design: Design, gait: str, steps: int, cycles: int, period: float,
-             duration: float, dt: float):
+             obstacle):
     """(times, [(design at the sample, backbone)]) of a gait."""
     if gait == "serpentine":
         phases, backbones = gait_postures(design, steps)
@@ -126,14 +126,18 @@ def _samples(design: Design, gait: str, steps: int, cycles: int, period: float,
                                 for c in range(cycles)])
         return times, [(design, b) for _ in range(cycles) for b in backbones]
     if gait == "obstacle":
-        sequence, placed = obstacle_postures(design, duration=duration, dt=dt)
+        if obstacle is None:
+            raise InputError("`obstacle` must be given for the obstacle-aided gait (the "
+                             "sequence's angles, held, speed, duration and dt, e.g. "
+                             "wptskin.studies.PAPER_OBSTACLE); got None.")
+        sequence, placed = obstacle_postures(design, **obstacle)
         return np.asarray(sequence.times, dtype=float), placed
     raise InputError(f"`gait` must be one of 'serpentine', 'obstacle'; got {gait!r}.")
 
 
 def gait_power(design: Design, gait: str = "serpentine", steps: int = 16, cycles: int = 3,
-               period: float = GAIT_PERIOD, duration: float = 30.0, dt: float = 2.0,
-               progress: bool = False) -> GaitPower:
+               period: float = GAIT_PERIOD, progress: bool = False, *,
+               obstacle=None) -> GaitPower:
     """Simulate the power of every joint unit and its cell's charge over a gait.
 
     Parameters
@@ -144,10 +148,12 @@ def gait_power(design: Design, gait: str = "serpentine", steps: int = 16, cycles
         The gait.
     steps, cycles, period : optional
         Serpentine: postures per cycle, cycles, and the cycle's period [s].
-    duration, dt : float, optional
-        Obstacle-aided: length of the sequence and time step [s].
     progress : bool, optional
         Show a progress bar on stderr.
+    obstacle : mapping, optional
+        Obstacle-aided (required for it): the sequence, as the keyword arguments of
+        :func:`wptskin.link.bending.obstacle_postures` (``angles``, ``held``, ``speed``,
+        ``duration``, ``dt``); the paper's is :data:`wptskin.studies.PAPER_OBSTACLE`.
 
     Returns
     -------
@@ -159,7 +165,7 @@ def gait_power(design: Design, gait: str = "serpentine", steps: int = 16, cycles
     if spec is None:
         raise InputError("the design must have a [power] table for the power over a gait; "
                          "got none.", path=design.source)
-    times, samples = _samples(design, gait, steps, cycles, period, duration, dt)
+    times, samples = _samples(design, gait, steps, cycles, period, obstacle)
     step = np.diff(times, append=times[-1] + (times[1] - times[0] if len(times) > 1
                                               else 1.0))
     n = len(design.units)
