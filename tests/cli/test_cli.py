@@ -266,15 +266,15 @@ def test_sweep_command_writes_netcdf_and_resumes(tmp_path, capsys, kanada_path):
     sweep = tmp_path / "s.toml"
     sweep.write_text(f'[sweep]\ndesign = "{kanada_path}"\noutputs = ["joint_loop"]\n'
                      '[sweep.parameters]\n"tx.width" = ["3 cm", "4 cm"]\n'
-                     'distance = ["1 cm", "2 cm"]\n')
+                     'tx_rx_distance = ["1 cm", "2 cm"]\n')
     out, ckpt = tmp_path / "s.nc", tmp_path / "ckpt"
     args = ["sweep", str(sweep), "-o", str(out), "--checkpoint", str(ckpt), "--workers", "1"]
     assert main(args) == 0
     text = capsys.readouterr().out
-    assert "4 cases (cartesian: tx.width (2) x distance (2))" in text
+    assert "4 cases (cartesian: tx.width (2) x tx_rx_distance (2))" in text
     assert "best joint efficiency (joint_loop)" in text and out.exists()
     first = xr.load_dataset(out, engine="h5netcdf")
-    assert first["joint_loop"].dims == ("tx.width", "distance")
+    assert first["joint_loop"].dims == ("tx.width", "tx_rx_distance")
     assert main(args) == 0  # every case is in the checkpoint: the same result again
     capsys.readouterr()
     xr.testing.assert_identical(first, xr.load_dataset(out, engine="h5netcdf"))

@@ -20,7 +20,7 @@ from . import analytic
 
 @pytest.fixture
 def bowl2(design):
-    return Problem(design, ["tx.width", "distance"], [(0.02, 0.08), (0.005, 0.02)],
+    return Problem(design, ["tx.width", "tx_rx_distance"], [(0.02, 0.08), (0.005, 0.02)],
                    objective=analytic.bowl)
 
 
@@ -84,13 +84,13 @@ def test_evaluate_feasible_infeasible_failing(design):
 # ---- the optimiser on an analytic objective ---------------------------------------------
 
 def test_de_finds_the_analytic_optimum(design):
-    p = Problem(design, ["tx.width", "distance", "tx.turns"],
+    p = Problem(design, ["tx.width", "tx_rx_distance", "tx.turns"],
                 [(0.02, 0.08), (0.005, 0.02), (1, 5)], objective=analytic.bowl,
                 integer=["tx.turns"])
     r = optimise(p, seed=3, maxiter=60, popsize=10, tol=1e-8, progress=False)
     assert r.x["tx.turns"] == 3.0
     assert r.x["tx.width"] == pytest.approx(0.037, rel=0, abs=3e-4)
-    assert r.x["distance"] == pytest.approx(0.012, rel=0, abs=2e-4)
+    assert r.x["tx_rx_distance"] == pytest.approx(0.012, rel=0, abs=2e-4)
     assert r.objective > -2e-3 and r.feasible and r.seed == 3
     assert r.n_evaluations == len(r.history) >= r.n_computed
     xs, objective, feasible = r.history_arrays()
@@ -103,7 +103,7 @@ def test_local_finds_the_analytic_optimum(bowl2, local_method):
     r = optimise(bowl2, method="local", local_method=local_method, maxiter=200,
                  progress=False, x0=[0.06, 0.018])
     assert r.x["tx.width"] == pytest.approx(0.037, rel=0, abs=2e-4)
-    assert r.x["distance"] == pytest.approx(0.012, rel=0, abs=1e-4)
+    assert r.x["tx_rx_distance"] == pytest.approx(0.012, rel=0, abs=1e-4)
     assert r.method == f"local:{local_method}" and r.success
 
 
@@ -116,7 +116,7 @@ def test_same_seed_same_result_other_seed_other_path(bowl2):
 
 
 def test_resume_after_interruption_replays_the_cache(design, tmp_path):
-    p = Problem(design, ["tx.width", "distance"], [(0.02, 0.08), (0.005, 0.02)],
+    p = Problem(design, ["tx.width", "tx_rx_distance"], [(0.02, 0.08), (0.005, 0.02)],
                 objective=analytic.counted_bowl)
     kwargs = {"seed": 5, "maxiter": 8, "popsize": 5, "progress": False}
     analytic.STATE.update(calls=0, interrupt_at=None)
@@ -141,7 +141,7 @@ def test_the_cache_serves_every_problem_that_evaluates_the_same_designs(design, 
     # A report after the TX width was edited optimises that width again: its
     # evaluations are of the same designs, so the cache answers them all.
     edited = apply_parameters(design, {"tx.width": 0.05})
-    moved = apply_parameters(design, {"distance": 0.012})  # not a parameter: other designs
+    moved = apply_parameters(design, {"tx_rx_distance": 0.012})  # not a parameter: other designs
     problems = [Problem(d, ["tx.width"], [(0.02, 0.08)], objective=analytic.counted_bowl)
                 for d in (design, edited, moved)]
     point = problems[0].point([0.031])
@@ -211,8 +211,8 @@ def test_tx_width_for_link_efficiency_matches_brute_force(design):
 # ---- sensitivity and bad arguments -----------------------------------------------------
 
 def test_sensitivity_table(bowl2):
-    rows = sensitivity(bowl2, {"tx.width": 0.037, "distance": 0.012}, rel_step=0.1)
-    assert [r["parameter"] for r in rows] == ["tx.width", "distance"]
+    rows = sensitivity(bowl2, {"tx.width": 0.037, "tx_rx_distance": 0.012}, rel_step=0.1)
+    assert [r["parameter"] for r in rows] == ["tx.width", "tx_rx_distance"]
     w = rows[0]
     assert w["minus"] == pytest.approx(0.0333, rel=1e-9, abs=0)
     assert w["plus"] == pytest.approx(0.0407, rel=1e-9, abs=0)
@@ -220,7 +220,7 @@ def test_sensitivity_table(bowl2):
     assert w["objective"] == pytest.approx(-0.1, rel=1e-12, abs=0)
     assert w["objective_minus"] == pytest.approx(-0.2369, rel=1e-9, abs=0)
     assert w["slope"] == pytest.approx(0.0, rel=0, abs=1e-9)  # symmetric bowl
-    clipped = sensitivity(bowl2, {"tx.width": 0.079, "distance": 0.012})[0]
+    clipped = sensitivity(bowl2, {"tx.width": 0.079, "tx_rx_distance": 0.012})[0]
     assert clipped["plus"] == 0.08
     with pytest.raises(InputError, match="`rel_step` must be between 0 and 1"):
         sensitivity(bowl2, [0.04, 0.01], rel_step=1.5)

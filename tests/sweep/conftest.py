@@ -4,7 +4,7 @@ from wptskin.sweep import cartesian, run_sweep
 
 # The 8-case grid of the run and checkpoint tests; the subprocess of the resume test
 # builds the same one from this text.
-GRID8 = '{"tx.width": ["2 cm", "3 cm", "4 cm", "5 cm"], "distance": ["0.5 cm", "1 cm"]}'
+GRID8 = '{"tx.width": ["2 cm", "3 cm", "4 cm", "5 cm"], "tx_rx_distance": ["0.5 cm", "1 cm"]}'
 
 
 @pytest.fixture(scope="session")

@@ -76,7 +76,7 @@ def test_resume_computes_only_the_missing_cases(tmp_path, design, grid8, serial8
 
 
 def test_failed_cases_are_checkpointed_too(tmp_path, design):
-    g = cartesian({"distance": ["0.5 mm", "1 cm"]})
+    g = cartesian({"tx_rx_distance": ["0.5 mm", "1 cm"]})
     with pytest.warns(WptskinWarning, match="1 of 2"):
         first = run_sweep(design, g, checkpoint=tmp_path, workers=1, progress=False)
     assert len(case_files(tmp_path)) == 2

@@ -4,32 +4,33 @@ import pytest
 from wptskin.errors import FileFormatError, InputError, UnitError
 from wptskin.sweep import Grid, cartesian, read_sweep, zipped
 
-# The digest of the grid of test_digest..., fixed: it must not change between runs.
-DIGEST = "f1a1c0aeddea392a15e6351508ea74b0bdc6f34ee136d052fe09607124b1331e"
+# The digest of the grid of test_digest..., fixed: it must not change between runs (it
+# changed once, deliberately, when `distance` became `tx_rx_distance`).
+DIGEST = "e468015a09d3e1bce63e1fc648ef9fa9d73fc4f479f716451901351a8f11ff28"
 
 
 def test_cartesian_orders_dims_as_given_and_cases_in_c_order():
-    g = cartesian({"distance": [0.01, 0.02], "tx.width": ["2 cm", "3 cm", "4 cm"]})
-    assert g.dims == ("distance", "tx.width") and g.shape == (2, 3) and len(g) == 6
+    g = cartesian({"tx_rx_distance": [0.01, 0.02], "tx.width": ["2 cm", "3 cm", "4 cm"]})
+    assert g.dims == ("tx_rx_distance", "tx.width") and g.shape == (2, 3) and len(g) == 6
     cases = g.cases()
-    assert [c["distance"] for c in cases] == [0.01] * 3 + [0.02] * 3
+    assert [c["tx_rx_distance"] for c in cases] == [0.01] * 3 + [0.02] * 3
     assert [c["tx.width"] for c in cases] == pytest.approx([0.02, 0.03, 0.04] * 2,
                                                            rel=1e-12, abs=0)
-    assert list(cases[0]) == ["distance", "tx.width"]
+    assert list(cases[0]) == ["tx_rx_distance", "tx.width"]
     # flat index i of the cases is np.unravel_index(i, shape)
     i, j = np.unravel_index(4, g.shape)
-    assert cases[4] == {"distance": g.values[0][i], "tx.width": g.values[1][j]}
+    assert cases[4] == {"tx_rx_distance": g.values[0][i], "tx.width": g.values[1][j]}
 
 
 def test_zipped_has_one_case_dimension():
-    g = zipped({"tx.width": [0.02, 0.03, 0.04], "distance": ["1 cm", "1 cm", "2 cm"]})
+    g = zipped({"tx.width": [0.02, 0.03, 0.04], "tx_rx_distance": ["1 cm", "1 cm", "2 cm"]})
     assert g.dims == ("case",) and g.shape == (3,) and len(g) == 3
-    assert g.cases()[2] == {"tx.width": 0.04, "distance": pytest.approx(0.02, rel=1e-12,
+    assert g.cases()[2] == {"tx.width": 0.04, "tx_rx_distance": pytest.approx(0.02, rel=1e-12,
                                                                           abs=0)}
 
 
 def test_values_with_units_and_linspace():
-    g = cartesian({"distance": {"start": "0.5 cm", "stop": "2 cm", "num": 4},
+    g = cartesian({"tx_rx_distance": {"start": "0.5 cm", "stop": "2 cm", "num": 4},
                    "frequency": ["6.78 MHz"], "tx.turns": [1, 2, 3]})
     assert g.values[0] == pytest.approx([0.005, 0.01, 0.015, 0.02], rel=1e-12, abs=0)
     assert g.values[1] == pytest.approx([6.78e6], rel=1e-12, abs=0)
@@ -37,16 +38,16 @@ def test_values_with_units_and_linspace():
 
 
 def test_digest_is_stable_and_sees_kind_names_and_values():
-    a = cartesian({"tx.width": [0.02, 0.04], "distance": [0.01]})
+    a = cartesian({"tx.width": [0.02, 0.04], "tx_rx_distance": [0.01]})
     # the same grid written differently has the same digest, in any process
     assert a.digest() == cartesian({"tx.width": np.array([0.02, 0.04]),
-                                    "distance": (0.01,)}).digest()
+                                    "tx_rx_distance": (0.01,)}).digest()
     assert a.digest() == DIGEST
-    assert a == cartesian({"tx.width": [0.02, 0.04], "distance": [0.01]})
-    others = [cartesian({"distance": [0.01], "tx.width": [0.02, 0.04]}),
-              cartesian({"tx.width": [0.02, np.nextafter(0.04, 1)], "distance": [0.01]}),
-              cartesian({"tx.width": [0.02, 0.04], "distance": [0.01, 0.02]}),
-              zipped({"tx.width": [0.02, 0.04], "distance": [0.01, 0.01]})]
+    assert a == cartesian({"tx.width": [0.02, 0.04], "tx_rx_distance": [0.01]})
+    others = [cartesian({"tx_rx_distance": [0.01], "tx.width": [0.02, 0.04]}),
+              cartesian({"tx.width": [0.02, np.nextafter(0.04, 1)], "tx_rx_distance": [0.01]}),
+              cartesian({"tx.width": [0.02, 0.04], "tx_rx_distance": [0.01, 0.02]}),
+              zipped({"tx.width": [0.02, 0.04], "tx_rx_distance": [0.01, 0.01]})]
     digests = [a.digest()] + [o.digest() for o in others]
     assert len(set(digests)) == len(digests)
 
@@ -61,11 +62,11 @@ def test_digest_is_stable_and_sees_kind_names_and_values():
     (lambda: cartesian({"tx.width": 0.02}), "must be a list of values"),
     (lambda: cartesian({"tx.widht": [0.02]}), "Did you mean `tx.width`"),
     (lambda: cartesian({"tx.width": ["2 kg"]}), "must be a length"),
-    (lambda: cartesian({"distance": {"start": 0.01, "stop": 0.02}}), "start, stop, num"),
-    (lambda: cartesian({"distance": {"start": 0.01, "stop": 0.02, "num": 0}}),
+    (lambda: cartesian({"tx_rx_distance": {"start": 0.01, "stop": 0.02}}), "start, stop, num"),
+    (lambda: cartesian({"tx_rx_distance": {"start": 0.01, "stop": 0.02, "num": 0}}),
      "at least 1"),
-    (lambda: zipped({"tx.width": [0.02, 0.03], "distance": [0.01]}),
-     "same number of values; got tx.width: 2, distance: 1"),
+    (lambda: zipped({"tx.width": [0.02, 0.03], "tx_rx_distance": [0.01]}),
+     "same number of values; got tx.width: 2, tx_rx_distance: 1"),
     (lambda: Grid(("tx.width",), ([0.02],), "diagonal"), "`kind` must be one of"),
 ])
 def test_bad_grids_raise_input_error(build, match):
@@ -85,7 +86,7 @@ outputs = ["joint_loop", "coupling"]
 
 [sweep.parameters]
 "tx.width" = ["2 cm", "3 cm", "4 cm", "5 cm"]
-distance = { start = "0.5 cm", stop = "2 cm", num = 4 }
+tx_rx_distance = { start = "0.5 cm", stop = "2 cm", num = 4 }
 """
 
 
@@ -96,7 +97,7 @@ def test_read_sweep(tmp_path):
     design, grid, outputs = read_sweep(path)
     assert design == tmp_path / "kanada2025.toml"
     assert grid == zipped({"tx.width": ["2 cm", "3 cm", "4 cm", "5 cm"],
-                           "distance": {"start": "0.5 cm", "stop": "2 cm", "num": 4}})
+                           "tx_rx_distance": {"start": "0.5 cm", "stop": "2 cm", "num": 4}})
     assert outputs == ("joint_loop", "coupling")
     path.write_text('[sweep]\ndesign = "/abs/d.toml"\n[sweep.parameters]\n"rx.turns" = [3, 4]\n',
                     encoding="utf-8")
@@ -114,9 +115,9 @@ def test_read_sweep(tmp_path):
     (("\"2 cm\", \"3 cm\"", "0.02, \"3 cm\""), 7, "`sweep.parameters.tx.width\\[0\\]` must "
      "be a length with its unit", UnitError),
     (("\"2 cm\", \"3 cm\"", "\"2 kg\", \"3 cm\""), 7, "must be a length", UnitError),
-    (("num = 4", "num = 3"), 6, "same number of values; got tx.width: 4, distance: 3",
+    (("num = 4", "num = 3"), 6, "same number of values; got tx.width: 4, tx_rx_distance: 3",
      InputError),
-    (("stop = \"2 cm\", ", ""), 8, "`sweep.parameters.distance` must be "
+    (("stop = \"2 cm\", ", ""), 8, "`sweep.parameters.tx_rx_distance` must be "
      "\\{start, stop, num\\}", InputError),
     (("design = \"../kanada2025.toml\"   # relative to this file\n", ""), 1,
      "`sweep` must have the key `design`", InputError),
@@ -137,7 +138,7 @@ def test_read_sweep_errors_name_file_line_and_key(tmp_path, edit, line, match, e
 def test_read_sweep_repeated_cartesian_value_is_located(tmp_path):
     path = tmp_path / "s.toml"
     path.write_text('[sweep]\ndesign = "d.toml"\n\n[sweep.parameters]\n'
-                    'distance = ["1 cm", "10 mm"]\n',
+                    'tx_rx_distance = ["1 cm", "10 mm"]\n',
                     encoding="utf-8")
     with pytest.raises(InputError, match="must not repeat a value") as info:
         read_sweep(path)
@@ -184,3 +185,26 @@ def test_read_sweep_old_and_new_name_of_one_output_is_an_error(tmp_path, kanada_
             r"'pair_direct'\] \(old names renamed\)") as info:
         read_sweep(path)
     assert info.value.line == 3
+
+
+def test_grids_and_sweep_files_take_the_old_name_distance_with_a_warning(tmp_path):
+    new = cartesian({"tx.width": [0.02, 0.04], "tx_rx_distance": [0.01]})
+    for make in (cartesian, lambda p: Grid(tuple(p), tuple(p.values()))):
+        with pytest.warns(DeprecationWarning, match="the parameter `distance` is deprecated; "
+                          "use `tx_rx_distance`") as caught:
+            old = make({"tx.width": [0.02, 0.04], "distance": [0.01]})
+        assert old == new and old.dims == ("tx.width", "tx_rx_distance")
+        assert caught[0].filename == __file__
+    path = tmp_path / "s.toml"
+    path.write_text(SWEEP.replace("tx_rx_distance = {", "distance = {"), encoding="utf-8")
+    with pytest.warns(DeprecationWarning) as caught:
+        _, grid, _ = read_sweep(path)
+    assert [str(w.message) for w in caught] == [
+        f"{path}:8: `sweep.parameters`: the parameter `distance` is deprecated; use "
+        "`tx_rx_distance`"]
+    assert grid.names == ("tx.width", "tx_rx_distance")  # in the file's order
+    path.write_text(SWEEP.replace("tx_rx_distance = {", "distance = [0.01]\ntx_rx_distance = {"),
+                    encoding="utf-8")
+    with pytest.warns(DeprecationWarning), pytest.raises(
+            InputError, match="must name each parameter once; got `distance` and its new name"):
+        read_sweep(path)

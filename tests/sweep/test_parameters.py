@@ -18,7 +18,7 @@ EXPECTED = {
     "rx.turns": (3.0, lambda d: d.rx.turns),
     "rx.pitch": (0.0007, lambda d: d.rx.pitch),
     "rx.wire_radius": (0.0002, lambda d: d.rx.wire_radius),
-    "distance": (0.015, lambda d: d.tx_rx_distance),
+    "tx_rx_distance": (0.015, lambda d: d.tx_rx_distance),
     "frequency": (6.0e6, lambda d: d.frequency),
     "power.supply_voltage": (12.0, lambda d: d.power.supply_voltage),
     "tuning.tx_capacitance": (2e-10, lambda d: d.tuning.tx_capacitance),
@@ -81,8 +81,8 @@ def test_unknown_name_lists_allowed_and_suggests(design):
         apply_parameters(design, {"tx.widht": 0.03})
     with pytest.raises(InputError, match="`unit.unit 9.position` must be a sweepable"):
         apply_parameters(design, {"unit.unit 9.position": 0.3})
-    with pytest.raises(InputError, match="Did you mean `distance`"):
-        parameter_dimension("distanse")
+    with pytest.raises(InputError, match="Did you mean `tx_rx_distance`"):
+        parameter_dimension("tx_rx_distanse")
 
 
 def test_supply_voltage_needs_a_power_chain(design):
@@ -95,7 +95,8 @@ def test_supply_voltage_needs_a_power_chain(design):
 
 
 @pytest.mark.parametrize(("values", "match"), [
-    ({"distance": 0.001}, r"the parameters distance = 0.001 m must give a valid design; "
+    ({"tx_rx_distance": 0.001}, r"the parameters tx_rx_distance = 0.001 m must give a valid "
+     r"design; "
      r"got: `tx_rx_distance` must exceed .* or the wires touch"),
     ({"tx.turns": 0.5}, r"tx.turns = 0.5 must give a valid design"),
     ({"rx.outer": 0.3}, r"rx.outer = 0.3 m must give a valid design; got: `position` of unit"),
@@ -110,3 +111,17 @@ def test_supply_voltage_needs_a_power_chain(design):
 def test_invalid_values_surface_as_input_error_naming_the_parameter(design, values, match):
     with pytest.raises(InputError, match=match):
         apply_parameters(design, values)
+
+
+def test_the_old_name_distance_is_tx_rx_distance_with_a_warning(design):
+    def warned(call):
+        with pytest.warns(DeprecationWarning) as caught:
+            value = call()
+        assert [str(w.message) for w in caught] == [
+            "the parameter `distance` is deprecated; use `tx_rx_distance`"]
+        assert caught[0].filename == __file__  # the warning points at the caller
+        return value
+
+    assert warned(lambda: parameter_dimension("distance")) == "length"
+    assert warned(lambda: apply_parameters(design, {"distance": 0.015})).tx_rx_distance == 0.015
+    warned(lambda: check_parameters(design, ["distance"]))

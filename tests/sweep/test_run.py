@@ -20,16 +20,16 @@ from wptskin.sweep import (
 
 def test_dataset_layout(design, grid8, serial8):
     ds = serial8
-    assert ds.sizes == {"tx.width": 4, "distance": 2, "unit": 3}
+    assert ds.sizes == {"tx.width": 4, "tx_rx_distance": 2, "unit": 3}
     assert list(ds.data_vars) == [*OUTPUTS, "error"]
-    assert ds["coupling"].dims == ("tx.width", "distance", "unit")
-    assert ds["joint_loop"].dims == ("tx.width", "distance")
+    assert ds["coupling"].dims == ("tx.width", "tx_rx_distance", "unit")
+    assert ds["joint_loop"].dims == ("tx.width", "tx_rx_distance")
     assert list(ds["unit"].values) == [u.name for u in design.units]
     for name in OUTPUTS:
         assert ds[name].attrs["units"] and ds[name].attrs["long_name"]
         assert ds[name].dtype == np.float64
     assert ds["tx_inductance"].attrs["units"] == "H" and ds["coupling"].attrs["units"] == "1"
-    assert ds["tx.width"].attrs["units"] == "m" and ds["distance"].attrs["units"] == "m"
+    assert ds["tx.width"].attrs["units"] == "m" and ds["tx_rx_distance"].attrs["units"] == "m"
     assert ds.attrs == {"wptskin_version": wptskin.__version__, "design_name": "kanada2025",
                         "design_sha256": design.sha256, "grid_kind": "cartesian",
                         "grid_digest": grid8.digest(), "failed_cases": 0}
@@ -65,14 +65,15 @@ def test_dask_local_cluster_equals_serial(design, grid8, serial8):
 
 
 def test_zipped_sweep_has_case_dimension_with_parameter_coordinates(design, serial8):
-    g = zipped({"tx.width": ["2 cm", "4 cm"], "distance": ["1 cm", "0.5 cm"]})
+    g = zipped({"tx.width": ["2 cm", "4 cm"], "tx_rx_distance": ["1 cm", "0.5 cm"]})
     ds = run_sweep(design, g, workers=1, progress=False,
                    outputs=["joint_loop", "coupling"])
     assert ds["joint_loop"].dims == ("case",) and list(ds["case"].values) == [0, 1]
     assert list(ds.data_vars) == ["joint_loop", "coupling", "error"]
     assert ds["tx.width"].dims == ("case",) and ds["tx.width"].attrs["units"] == "m"
     assert ds["joint_loop"].values[1] == serial8["joint_loop"].sel(
-        {"tx.width": ds["tx.width"].values[1], "distance": ds["distance"].values[1]}).item()
+        {"tx.width": ds["tx.width"].values[1],
+         "tx_rx_distance": ds["tx_rx_distance"].values[1]}).item()
     assert ds.attrs["grid_kind"] == "zipped"
 
 
@@ -85,9 +86,9 @@ def test_design_file_path_and_progress_bar(terminal, kanada_path):
 
 
 def test_failing_case_is_nan_with_error_and_warning(design):
-    g = cartesian({"distance": ["0.5 mm", "1 cm"]})  # 0.5 mm: the wires touch
+    g = cartesian({"tx_rx_distance": ["0.5 mm", "1 cm"]})  # 0.5 mm: the wires touch
     with pytest.warns(WptskinWarning, match=r"1 of 2 sweep cases failed.*variable `error`.*"
-                      r"case 0 \(\{'distance': 0.0005\}\).*the wires touch"):
+                      r"case 0 \(\{'tx_rx_distance': 0.0005\}\).*the wires touch"):
         ds = run_sweep(design, g, workers=1, progress=False)
     assert np.isnan(ds["joint_loop"].values[0]) and np.isnan(ds["coupling"][0]).all()
     assert ds["joint_loop"].values[1] == pytest.approx(0.78, rel=0.05, abs=0)
@@ -96,7 +97,7 @@ def test_failing_case_is_nan_with_error_and_warning(design):
 
 
 def test_all_cases_failing_still_gives_a_dataset(design):
-    g = cartesian({"distance": ["0.5 mm", "1 mm"]})
+    g = cartesian({"tx_rx_distance": ["0.5 mm", "1 mm"]})
     with pytest.warns(WptskinWarning, match="2 of 2"):
         ds = run_sweep(design, g, workers=2, progress=False, outputs=["coupling"])
     assert ds["coupling"].shape == (2, 3) and np.isnan(ds["coupling"]).all()
@@ -107,10 +108,10 @@ def test_netcdf_round_trip_sel_and_dataframe(tmp_path, serial8):
     assert sorted(p.name for p in path.parent.iterdir()) == ["sweep.nc"]  # no temp file
     back = load_sweep(path)
     xr.testing.assert_identical(back, serial8)
-    assert back.sel({"tx.width": 0.04, "distance": 0.01}, method="nearest")[
+    assert back.sel({"tx.width": 0.04, "tx_rx_distance": 0.01}, method="nearest")[
         "joint_loop"].item() == serial8["joint_loop"].values[2, 1]
     frame = back["coupling"].sel({"tx.width": 0.04}, method="nearest").to_dataframe()
-    assert frame.index.names == ["distance", "unit"] and len(frame) == 6
+    assert frame.index.names == ["tx_rx_distance", "unit"] and len(frame) == 6
     whole = back.to_dataframe()
     assert len(whole) == 4 * 2 * 3 and "joint_loop" in whole.columns
     with pytest.raises(InputError, match="must exist"):
@@ -156,7 +157,7 @@ def test_loop_output_needs_a_drive_loop(design):
 
 
 def test_old_output_names_are_renamed_with_a_warning(design, serial8):
-    grid = cartesian({"tx.width": ["4 cm"], "distance": ["1 cm"]})
+    grid = cartesian({"tx.width": ["4 cm"], "tx_rx_distance": ["1 cm"]})
     with pytest.warns(DeprecationWarning) as caught:
         ds = run_sweep(design, grid, workers=1, progress=False,
                        outputs=["joint_efficiency", "pair_efficiency"])
@@ -165,7 +166,7 @@ def test_old_output_names_are_renamed_with_a_warning(design, serial8):
         "`run_sweep(outputs=['pair_efficiency'])` is deprecated; use `'pair_direct'`"]
     assert {w.filename for w in caught} == {__file__}
     assert list(ds.data_vars) == ["joint_loop", "pair_direct", "error"]
-    at = {"tx.width": 0.04, "distance": 0.01}
+    at = {"tx.width": 0.04, "tx_rx_distance": 0.01}
     assert ds["joint_loop"].values.item() == serial8["joint_loop"].sel(at).item()
     bare = _no_drive_loop(design)
     with pytest.warns(DeprecationWarning, match="use `'joint_direct'`"):
@@ -177,7 +178,7 @@ def test_the_outputs_are_the_link_summarys_measures(design, serial8):
     from wptskin.link import link_summary
 
     summary = link_summary(design, band=False)
-    at = serial8.sel({"tx.width": 0.04, "distance": 0.01})
+    at = serial8.sel({"tx.width": 0.04, "tx_rx_distance": 0.01})
     assert at["joint_direct"].item() == summary.joint_direct
     assert at["joint_loop"].item() == summary.joint_loop
     np.testing.assert_array_equal(at["pair_direct"].values, summary.pair_direct)

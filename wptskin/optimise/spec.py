@@ -20,7 +20,7 @@ from wptskin.optimise.objectives import COSTS, MEASURED_OBJECTIVES, OBJECTIVES
 from wptskin.optimise.pareto import ParetoFront, pareto_front
 from wptskin.optimise.problem import Problem
 from wptskin.optimise.run import OptimisationResult, optimise, sensitivity
-from wptskin.sweep.parameters import parameter_dimension
+from wptskin.sweep.parameters import current_name, parameter_dimension
 from wptskin.units import to_si
 
 __all__ = ["problem_from_design", "DesignStudy", "design_study", "CONSTRAINT_DIMENSIONS",
@@ -68,6 +68,7 @@ def problem_from_design(design: Design) -> Problem:
                          f"{', '.join(OBJECTIVES)}; got {spec.objective!r}.")
     names, bounds = [], []
     for name, (low, high) in spec.parameters.items():
+        name = current_name(name, f"{_where(design, 'parameters')}: ", stacklevel=2)
         try:
             dimension = parameter_dimension(name)
         except InputError as err:

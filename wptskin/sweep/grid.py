@@ -15,21 +15,22 @@ A sweep file is TOML with a ``[sweep]`` table::
 
     [sweep.parameters]
     "tx.width" = ["2 cm", "3 cm", "4 cm"]
-    distance = { start = "0.5 cm", stop = "2 cm", num = 4 }
+    tx_rx_distance = { start = "0.5 cm", stop = "2 cm", num = 4 }
 
 In a file, dimensional values must carry their unit, as in design files. The output
 names before one name per measure (:data:`wptskin.sweep.evaluate.RENAMED_OUTPUTS`) are
 read one more release with a :class:`DeprecationWarning` naming the file and the new
-name.
+name; so are the parameter names before it
+(:data:`wptskin.sweep.parameters.RENAMED_PARAMETERS`).
 
 Examples
 --------
->>> g = cartesian({"tx.width": ["2 cm", "4 cm"], "distance": [0.01, 0.02, 0.03]})
+>>> g = cartesian({"tx.width": ["2 cm", "4 cm"], "tx_rx_distance": [0.01, 0.02, 0.03]})
 >>> g.shape, len(g), g.dims
-((2, 3), 6, ('tx.width', 'distance'))
+((2, 3), 6, ('tx.width', 'tx_rx_distance'))
 >>> g.cases()[1]
-{'tx.width': 0.02, 'distance': 0.02}
->>> zipped({"tx.width": [0.02, 0.04], "distance": [0.01, 0.02]}).dims
+{'tx.width': 0.02, 'tx_rx_distance': 0.02}
+>>> zipped({"tx.width": [0.02, 0.04], "tx_rx_distance": [0.01, 0.02]}).dims
 ('case',)
 """
 
@@ -50,7 +51,12 @@ from wptskin.errors import InputError
 from wptskin.iotools import schema as s
 from wptskin.iotools.toml_file import convert, parse_toml, read_bytes
 from wptskin.sweep.evaluate import OUTPUTS, RENAMED_OUTPUTS, renamed_output
-from wptskin.sweep.parameters import parameter_dimension
+from wptskin.sweep.parameters import (
+    RENAMED_PARAMETERS,
+    current_name,
+    parameter_dimension,
+    renamed,
+)
 from wptskin.units import to_si
 
 __all__ = ["Grid", "cartesian", "zipped", "read_sweep", "KINDS"]
@@ -83,7 +89,7 @@ class Grid:
         if self.kind not in KINDS:
             raise InputError(f"`kind` must be one of {', '.join(map(repr, KINDS))}; got "
                              f"{self.kind!r}.")
-        names = tuple(self.names)
+        names = tuple(renamed(self.names, stacklevel=3))  # the caller of Grid(...)
         if not names:
             raise InputError("`parameters` must name at least one parameter; got none.")
         if len(set(names)) != len(names):
@@ -204,10 +210,11 @@ def _linspace(name: str, spec: dict, dimension: str, require_unit: bool) -> np.n
 
 
 def _check_mapping(parameters) -> dict:
+    """The mapping, its deprecated names replaced (warning the caller of the caller)."""
     if not isinstance(parameters, dict) or not parameters:
         raise InputError(f"`parameters` must be a non-empty mapping of parameter name to "
                          f"values; got {parameters!r}.")
-    return parameters
+    return renamed(parameters, stacklevel=3)  # the caller of cartesian or zipped
 
 
 def cartesian(parameters: dict) -> Grid:
@@ -343,6 +350,9 @@ def read_sweep(source) -> tuple[Path, Grid, tuple | None]:
     """
     data, path = read_bytes(source, "the sweep file")
     doc, lines = parse_toml(data, path)
+    table = doc.get("sweep", {}).get("parameters") if isinstance(doc.get("sweep"), dict) else None
+    if isinstance(table, dict) and any(name in RENAMED_PARAMETERS for name in table):
+        doc["sweep"]["parameters"] = _renamed_parameters(table, path, lines)
 
     def build(v: dict):
         if v["schema_version"] not in (None, 1):
@@ -376,6 +386,20 @@ def read_sweep(source) -> tuple[Path, Grid, tuple | None]:
         outputs = _renamed_outputs(outputs, Path(design), path,
                                    lines.line(("sweep", "outputs")))
     return Path(design), grid, outputs
+
+
+def _renamed_parameters(table: dict, path: str, lines) -> dict:
+    """The ``[sweep.parameters]`` table, its deprecated names replaced (each warned of)."""
+    out = {}
+    for name, values in table.items():
+        line = lines.line(("sweep", "parameters", name))
+        where = f"{path}:{line}: `sweep.parameters`: " if line else f"{path}: "
+        new = current_name(name, where, stacklevel=3)  # the caller of read_sweep
+        if new in out or (new != name and new in table):
+            raise InputError(f"`sweep.parameters` must name each parameter once; got "
+                             f"`{name}` and its new name `{new}`.", path=path, line=line)
+        out[new] = values
+    return out
 
 
 def _renamed_outputs(outputs: tuple, design: Path, path: str, line: int | None) -> tuple:

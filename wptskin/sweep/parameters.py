@@ -8,7 +8,10 @@ file. :func:`apply_parameters` changes several at once, building each changed pa
 so that a combination is checked as a whole and not through invalid intermediate designs.
 
 The names are those of :data:`PARAMETERS` plus ``unit.<name>.position`` for each joint
-unit of the design (:func:`parameters_for`).
+unit of the design (:func:`parameters_for`). The names before one name per quantity
+(:data:`RENAMED_PARAMETERS`: ``distance``, now ``tx_rx_distance`` as
+:attr:`~wptskin.design.Design.tx_rx_distance`) are taken one more release, with a
+:class:`DeprecationWarning` (:func:`current_name`).
 
 Examples
 --------
@@ -26,6 +29,7 @@ from __future__ import annotations
 
 import dataclasses
 import difflib
+import warnings
 from dataclasses import dataclass
 from numbers import Real
 
@@ -36,7 +40,8 @@ from wptskin.errors import InputError
 from wptskin.units import SI_UNITS, to_si
 
 __all__ = ["Parameter", "PARAMETERS", "UNIT_POSITION", "parameters_for", "parameter_dimension",
-           "apply_parameters", "check_parameters"]
+           "apply_parameters", "check_parameters", "RENAMED_PARAMETERS", "current_name",
+           "renamed"]
 
 #: The pattern of the per-unit parameter names: ``unit.<name>.position``.
 UNIT_POSITION = "unit.<name>.position"
@@ -105,7 +110,7 @@ PARAMETERS: dict[str, Parameter] = {p.name: p for p in (
     _winding("rx", "turns", "dimensionless", ("turns",), "RX number of turns [1]"),
     _winding("rx", "pitch", "length", ("pitch",), "RX turn-to-turn pitch [m]"),
     _winding("rx", "wire_radius", "length", ("wire_radius",), "RX conductor radius [m]"),
-    Parameter("distance", "length", "tx_rx_distance", (),
+    Parameter("tx_rx_distance", "length", "tx_rx_distance", (),
               "TX to RX distance, centreline to centreline [m]"),
     Parameter("frequency", "frequency", "frequency", (), "operating frequency [Hz]"),
     Parameter("power.supply_voltage", "voltage", "power", ("supply_voltage",),
@@ -118,6 +123,66 @@ PARAMETERS: dict[str, Parameter] = {p.name: p for p in (
               "number of joint units N [1]: the last (fixed) unit kept, the N - 1 others "
               "evenly placed at k L / N as the paper starts them"),
 )}
+
+
+#: The parameter names before one name per quantity, deprecated (kept one release), and
+#: their new names.
+RENAMED_PARAMETERS = {"distance": "tx_rx_distance"}
+
+
+def current_name(name, where: str = "", stacklevel: int = 2):
+    """The name of a parameter: ``name``, or the new name of a deprecated one (warning).
+
+    Parameters
+    ----------
+    name : str
+        A parameter name.
+    where : str, optional
+        Where it was written, for the warning (a file and line, ``"a.toml:12: "``).
+    stacklevel : int, optional
+        As for :func:`warnings.warn`, counted from the caller of this function.
+
+    Returns
+    -------
+    str
+        ``name``, or its replacement in :data:`RENAMED_PARAMETERS`.
+
+    Warns
+    -----
+    DeprecationWarning
+        For a name of :data:`RENAMED_PARAMETERS`.
+
+    Examples
+    --------
+    >>> import warnings
+    >>> with warnings.catch_warnings():
+    ...     warnings.simplefilter("ignore", DeprecationWarning)
+    ...     current_name("distance")
+    'tx_rx_distance'
+    """
+    new = RENAMED_PARAMETERS.get(name) if isinstance(name, str) else None
+    if new is None:
+        return name
+    warnings.warn(f"{where}the parameter `{name}` is deprecated; use `{new}`",
+                  DeprecationWarning, stacklevel=stacklevel + 1)
+    return new
+
+
+def renamed(names, stacklevel: int = 2):
+    """``names`` (a list, or a dict's keys, in order) with deprecated names replaced.
+
+    Each replaced name warns (:func:`current_name`), ``stacklevel`` counted from the
+    caller of this function.
+    """
+    if isinstance(names, dict):
+        out = {}
+        for name, value in names.items():
+            out[current_name(name, stacklevel=stacklevel + 1)] = value
+        return out
+    out = []
+    for name in names:
+        out.append(current_name(name, stacklevel=stacklevel + 1))
+    return out
 
 
 def _unit_name(name: str) -> str | None:
@@ -174,6 +239,7 @@ def parameter_dimension(name: str) -> str:
     InputError
         For any other name, with the closest known one.
     """
+    name = current_name(name, stacklevel=2)
     if name in PARAMETERS:
         return PARAMETERS[name].dimension
     if isinstance(name, str) and _unit_name(name) is not None:
@@ -198,6 +264,7 @@ def check_parameters(design: Design, names) -> None:
         ``power.supply_voltage`` on a design without a power chain.
     """
     allowed = parameters_for(design)
+    names = renamed(names, stacklevel=2)
     for name in names:
         if name not in allowed:
             raise _unknown(name, allowed)
@@ -273,9 +340,10 @@ def apply_parameters(design: Design, values: dict) -> Design:
     --------
     >>> from wptskin.iotools import read_design
     >>> d = read_design("coil_designs/kanada2025.toml")
-    >>> apply_parameters(d, {"tx.width": "3 cm", "distance": 0.015}).tx.width
+    >>> apply_parameters(d, {"tx.width": "3 cm", "tx_rx_distance": 0.015}).tx.width
     0.03
     """
+    values = renamed(values, stacklevel=2)
     params = parameters_for(design)
     check_parameters(design, values)
     si = {name: _value(params[name], value) for name, value in values.items()}
