@@ -24,9 +24,9 @@ def test_carlson_against_scipy(x, y, z):
 def arc_filament(radius, sweep, n, wire=1e-5, center=(0.0, 0.0, 0.0), with_arc=True):
     phi = np.linspace(0, sweep, n + 1)
     pts = np.column_stack([radius * np.cos(phi), radius * np.sin(phi), 0 * phi]) + center
-    arcs = (Arc(0, n, np.array(center), radius, [1, 0, 0], [0, 1, 0], sweep),) if with_arc \
-        else ()
-    return Filament(pts, wire, closed=False, arcs=arcs)
+    arcs = (Arc(first=0, stop=n, center=np.array(center), radius=radius, e1=[1, 0, 0],
+                e2=[0, 1, 0], sweep=sweep),) if with_arc else ()
+    return Filament(pts, wire_radius=wire, closed=False, arcs=arcs)
 
 
 def test_partial_arc_is_the_limit_of_its_polygons():
@@ -84,10 +84,11 @@ def test_transforms_move_the_arcs():
 
 def test_bad_arcs():
     with pytest.raises(Exception, match="`arcs` must be Arc objects over increasing"):
-        Filament([[0, 0, 0], [1, 0, 0], [1, 1, 0]], 1e-3, closed=False,
-                 arcs=(Arc(0, 5, [0, 0, 0], 1.0, [1, 0, 0], [0, 1, 0], 1.0),))
+        Filament([[0, 0, 0], [1, 0, 0], [1, 1, 0]], wire_radius=1e-3, closed=False,
+                 arcs=(Arc(first=0, stop=5, center=[0, 0, 0], radius=1.0, e1=[1, 0, 0],
+                           e2=[0, 1, 0], sweep=1.0),))
     with pytest.raises(Exception, match="`arc` must have orthonormal e1, e2"):
-        Arc(0, 1, [0, 0, 0], 1.0, [1, 0, 0], [1, 0, 0], 1.0)
+        Arc(first=0, stop=1, center=[0, 0, 0], radius=1.0, e1=[1, 0, 0], e2=[1, 0, 0], sweep=1.0)
 
 
 def test_rounded_corner_polygons_converge_to_the_arcs():
@@ -100,7 +101,7 @@ def test_rounded_corner_polygons_converge_to_the_arcs():
             coil = rectangular_helix("20 cm", "4 cm", 1, "3 mm", "0.1 mm", corner_radius="8 mm")
         finally:
             windings.CORNER_SAGITTA = old
-        plain = Filament(coil.points, coil.wire_radius, closed=False)
+        plain = Filament(coil.points, wire_radius=coil.wire_radius, closed=False)
         return self_inductance(plain), self_inductance(coil)
 
     errors = []

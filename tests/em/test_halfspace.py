@@ -51,8 +51,8 @@ def mirror(f, surface=0.0):
 
 def scaled(f, s):
     """The filament with every length times s (arcs included)."""
-    arcs = tuple(Arc(a.first, a.stop, a.center * s, a.radius * s, a.e1, a.e2, a.sweep)
-                 for a in f.arcs)
+    arcs = tuple(Arc(first=a.first, stop=a.stop, center=a.center * s, radius=a.radius * s,
+                     e1=a.e1, e2=a.e2, sweep=a.sweep) for a in f.arcs)
     return dataclasses.replace(f, points=f.points * s, wire_radius=f.wire_radius * s,
                                arcs=arcs)
 

@@ -14,7 +14,7 @@ def test_straight_wire_closed_form():
 
 def test_scales_with_length_and_inverse_conductivity():
     loop = circular_loop(0.05, 1e-3, segments=200)
-    poor = circular_loop(0.05, 1e-3, segments=200, conductor=Conductor("x", 5.8e6))
+    poor = circular_loop(0.05, 1e-3, segments=200, conductor=Conductor("x", conductivity=5.8e6))
     assert dc_resistance(poor) == pytest.approx(10 * dc_resistance(loop), rel=1e-14, abs=0)
     # A loop's wire is as long as the true circle, not the polygon drawn for it.
     circle = 2 * np.pi * 0.05 / (5.8e7 * np.pi * 1e-6)

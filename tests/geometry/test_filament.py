@@ -12,7 +12,7 @@ SQUARE = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]]
 
 
 def test_closed_square_segments_and_length():
-    f = Filament(SQUARE, 1e-3)
+    f = Filament(SQUARE, wire_radius=1e-3)
     assert f.closed and f.n_segments == 4
     assert f.segments.shape == (4, 2, 3)
     np.testing.assert_array_equal(f.segments[-1], [[0, 1, 0], [0, 0, 0]])
@@ -21,32 +21,33 @@ def test_closed_square_segments_and_length():
 
 
 def test_open_path_and_repeated_closing_point():
-    assert Filament(SQUARE, 1e-3, closed=False).n_segments == 3
-    again = Filament([*SQUARE, SQUARE[0]], 1e-3)
+    assert Filament(SQUARE, wire_radius=1e-3, closed=False).n_segments == 3
+    again = Filament([*SQUARE, SQUARE[0]], wire_radius=1e-3)
     assert len(again.points) == 4 and again.length == 4.0
 
 
 def test_immutable():
-    f = Filament(SQUARE, 1e-3)
+    f = Filament(SQUARE, wire_radius=1e-3)
     with pytest.raises(ValueError):
         f.points[0, 0] = 5.0
     with pytest.raises(dataclasses.FrozenInstanceError):
         f.wire_radius = 2.0
     source = np.array(SQUARE, dtype=float)
-    g = Filament(source, 1e-3)
+    g = Filament(source, wire_radius=1e-3)
     source[0, 0] = 9.0
     assert g.points[0, 0] == 0.0  # the caller's array is copied, not shared
 
 
 def test_units_and_conductor_names():
-    f = Filament(ureg.Quantity(np.array(SQUARE) * 10, "mm"), "0.1 mm", conductor="galinstan")
+    f = Filament(ureg.Quantity(np.array(SQUARE) * 10, "mm"), wire_radius="0.1 mm",
+                 conductor="galinstan")
     assert f.length == pytest.approx(0.04)
     assert f.wire_radius == pytest.approx(1e-4)
     assert f.conductor is GALINSTAN
 
 
 def test_translated_and_rotated_return_new_objects():
-    f = Filament(SQUARE, 1e-3, name="sq")
+    f = Filament(SQUARE, wire_radius=1e-3, name="sq")
     moved = f.translated([1, 2, 3])
     np.testing.assert_allclose(moved.points - f.points, np.broadcast_to([1, 2, 3], (4, 3)))
     assert moved.name == "sq" and moved is not f
@@ -60,7 +61,7 @@ def test_translated_and_rotated_return_new_objects():
 
 def test_rigid_transforms_preserve_lengths():
     rng = np.random.default_rng(1)
-    f = Filament(rng.normal(size=(7, 3)), 1e-3, closed=False)
+    f = Filament(rng.normal(size=(7, 3)), wire_radius=1e-3, closed=False)
     g = f.rotated(Rotation.random(random_state=2)).translated(rng.normal(size=3))
     np.testing.assert_allclose(g.segment_lengths, f.segment_lengths, rtol=1e-13)
 
@@ -75,12 +76,12 @@ def test_rigid_transforms_preserve_lengths():
 ])
 def test_rotated_bad_arguments(kwargs, message):
     with pytest.raises(InputError, match=message):
-        Filament(SQUARE, 1e-3).rotated(**kwargs)
+        Filament(SQUARE, wire_radius=1e-3).rotated(**kwargs)
 
 
 def test_rotated_angle_with_wrong_unit():
     with pytest.raises(UnitError, match="`angle` must be an angle"):
-        Filament(SQUARE, 1e-3).rotated(axis=[0, 0, 1], angle="3 m")
+        Filament(SQUARE, wire_radius=1e-3).rotated(axis=[0, 0, 1], angle="3 m")
 
 
 @pytest.mark.parametrize("points, kwargs, message", [
@@ -93,25 +94,25 @@ def test_rotated_angle_with_wrong_unit():
 ])
 def test_bad_points(points, kwargs, message):
     with pytest.raises(InputError, match=message):
-        Filament(points, 1e-3, **kwargs)
+        Filament(points, wire_radius=1e-3, **kwargs)
 
 
 @pytest.mark.parametrize("radius", [0.0, -1e-3, np.inf])
 def test_bad_wire_radius(radius):
     with pytest.raises(InputError, match="`wire_radius` must be a positive length"):
-        Filament(SQUARE, radius)
+        Filament(SQUARE, wire_radius=radius)
 
 
 def test_unknown_conductor():
     with pytest.raises(InputError, match="`conductor` must be a Conductor or one of 'copper'"):
-        Filament(SQUARE, 1e-3, conductor="unobtainium")
+        Filament(SQUARE, wire_radius=1e-3, conductor="unobtainium")
 
 
 def test_segment_shorter_than_wire_radius_warns():
     with pytest.warns(WptskinWarning, match="shorter than the wire radius"):
-        Filament([[0, 0, 0], [1e-4, 0, 0], [1e-4, 1, 0]], 1e-3, closed=False)
+        Filament([[0, 0, 0], [1e-4, 0, 0], [1e-4, 1, 0]], wire_radius=1e-3, closed=False)
 
 
 def test_repr_mentions_essentials():
-    text = repr(Filament(SQUARE, 1e-3, name="sq"))
+    text = repr(Filament(SQUARE, wire_radius=1e-3, name="sq"))
     assert "sq" in text and "length=4 m" in text and "copper" in text

@@ -23,7 +23,7 @@ def test_lookup_by_name(name, material):
 
 
 def test_user_defined():
-    brass = Conductor("brass", "15 MS/m")
+    brass = Conductor("brass", conductivity="15 MS/m")
     assert brass.conductivity == pytest.approx(1.5e7)
     assert lookup(brass) is brass
     assert lookup("Brass", {"brass": brass}) is brass

@@ -35,7 +35,7 @@ def test_the_tx_keeps_its_length_and_gets_exact_arcs(tx, shape):
         dist = np.linalg.norm((ends - arc.center)[:, :2], axis=1)
         np.testing.assert_allclose(dist, arc.radius, rtol=1e-12)
     # The exact arcs and their chords give nearly the same L (chords of pi/24 rad).
-    plain = Filament(bent.points, bent.wire_radius, closed=False)
+    plain = Filament(bent.points, wire_radius=bent.wire_radius, closed=False)
     assert self_inductance(plain) == pytest.approx(self_inductance(bent), rel=2e-3, abs=0)
 
 

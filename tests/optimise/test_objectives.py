@@ -64,7 +64,7 @@ def test_conductor_mass_is_length_times_area_times_density(design):
 
 
 def test_unknown_conductor_density_is_refused(design):
-    brass = dataclasses.replace(design.rx, conductor=Conductor("brass", 1.5e7))
+    brass = dataclasses.replace(design.rx, conductor=Conductor("brass", conductivity=1.5e7))
     with pytest.raises(InputError, match="must have a known density"):
         conductor_mass(dataclasses.replace(design, rx=brass))
 

@@ -17,7 +17,7 @@ from wptskin.errors import InputError
 __all__ = ["Arc"]
 
 
-@dataclass(frozen=True, eq=False)
+@dataclass(frozen=True, eq=False, kw_only=True)
 class Arc:
     """A circular arc c + r (cos phi e1 + sin phi e2), phi from 0 to ``sweep``.
 
@@ -69,8 +69,9 @@ class Arc:
 
     def moved(self, rotation_matrix: np.ndarray, shift: np.ndarray) -> Arc:
         """The arc after x -> R x + shift (R a rotation matrix)."""
-        return Arc(self.first, self.stop, rotation_matrix @ self.center + shift, self.radius,
-                   rotation_matrix @ self.e1, rotation_matrix @ self.e2, self.sweep)
+        return Arc(first=self.first, stop=self.stop, center=rotation_matrix @ self.center + shift,
+                   radius=self.radius, e1=rotation_matrix @ self.e1, e2=rotation_matrix @ self.e2,
+                   sweep=self.sweep)
 
     def as_row(self) -> np.ndarray:
         """The arc as 11 floats for the kernels: centre, e1, e2, radius, sweep."""

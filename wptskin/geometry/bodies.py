@@ -41,7 +41,7 @@ if TYPE_CHECKING:
 __all__ = ["Body", "plate", "box", "cylinder"]
 
 
-@dataclass(frozen=True, eq=False)
+@dataclass(frozen=True, eq=False, kw_only=True)
 class Body:
     """A conducting body as a wire grid on its surface.
 
@@ -265,7 +265,8 @@ def plate(length, width, thickness, center=(0.0, 0.0, 0.0), normal=(0.0, 0.0, 1.
     ijk, edges, widths = _grid((nx, ny, 0), spacing, lambda axis, i: axis == 2)
     local = ijk * spacing - np.array([lx / 2, ly / 2, 0.0])
     local[:, 2] = t / 2
-    return Body(c + local @ frame, edges, widths, t, conductor, name)
+    return Body(nodes=c + local @ frame, edges=edges, widths=widths, thickness=t,
+                conductor=conductor, name=name)
 
 
 def box(size, center=(0.0, 0.0, 0.0), cells=4, thickness=None,
@@ -305,7 +306,8 @@ def box(size, center=(0.0, 0.0, 0.0), cells=4, thickness=None,
     shape = _cells(cells, "cells", 3)
     spacing = sides / np.array(shape)
     ijk, edges, widths = _grid(shape, spacing, lambda axis, i: i in (0, shape[axis]))
-    return Body(c - sides / 2 + ijk * spacing, edges, widths, t, conductor, name)
+    return Body(nodes=c - sides / 2 + ijk * spacing, edges=edges, widths=widths, thickness=t,
+                conductor=conductor, name=name)
 
 
 def cylinder(radius, length, thickness, center=(0.0, 0.0, 0.0), axis=(0.0, 0.0, 1.0),
@@ -362,4 +364,5 @@ def cylinder(radius, length, thickness, center=(0.0, 0.0, 0.0), axis=(0.0, 0.0, 
     along = [np.stack([k * nphi + ring, (k + 1) * nphi + ring], axis=1) for k in range(nz)]
     edges = np.concatenate(around + along)
     widths = np.concatenate(around_w + [np.full(nphi * nz, chord)])
-    return Body(c + local @ frame, edges, widths, t, conductor, name)
+    return Body(nodes=c + local @ frame, edges=edges, widths=widths, thickness=t,
+                conductor=conductor, name=name)

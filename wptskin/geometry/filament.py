@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import dataclasses
 import warnings
-from dataclasses import dataclass, field
+from dataclasses import KW_ONLY, dataclass, field
 from functools import cached_property
 from typing import TYPE_CHECKING
 
@@ -57,6 +57,7 @@ class Filament:
     """
 
     points: np.ndarray
+    _: KW_ONLY
     wire_radius: float
     closed: bool = True
     conductor: Conductor = field(default=COPPER)

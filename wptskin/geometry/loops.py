@@ -79,8 +79,9 @@ def circular_loop(radius, wire_radius, center=(0.0, 0.0, 0.0), normal=(0.0, 0.0,
     c = _validate.vector3(center, "center")
     phi = 2 * np.pi * np.arange(n) / n
     pts = c + r * (np.outer(np.cos(phi), e1) + np.outer(np.sin(phi), e2))
-    return Filament(pts, a, closed=True, conductor=conductor, name=name,
-                    arcs=(Arc(0, n, c, r, e1, e2, 2 * np.pi),))
+    return Filament(pts, wire_radius=a, closed=True, conductor=conductor, name=name,
+                    arcs=(Arc(first=0, stop=n, center=c, radius=r, e1=e1, e2=e2,
+                              sweep=2 * np.pi),))
 
 
 def polyline(points, wire_radius, closed: bool = True, conductor: str | Conductor = "copper",
@@ -116,7 +117,7 @@ def polyline(points, wire_radius, closed: bool = True, conductor: str | Conducto
     >>> square.length
     4.0
     """
-    f = Filament(points, wire_radius, closed=closed, conductor=conductor, name=name)
+    f = Filament(points, wire_radius=wire_radius, closed=closed, conductor=conductor, name=name)
     unit = f.segment_vectors / f.segment_lengths[:, None]
     turn_cos = np.einsum("ij,ij->i", unit, np.roll(unit, -1, axis=0))
     if not f.closed:

@@ -24,13 +24,13 @@ Examples
 58000000.0
 >>> conductor("Aluminum").name
 'aluminium'
->>> Conductor("brass", 1.5e7).relative_permeability
+>>> Conductor("brass", conductivity=1.5e7).relative_permeability
 1.0
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import KW_ONLY, dataclass
 
 from wptskin import _validate
 from wptskin.errors import InputError
@@ -54,6 +54,7 @@ class Conductor:
     """
 
     name: str
+    _: KW_ONLY
     conductivity: float
     relative_permeability: float = 1.0
 
@@ -69,10 +70,10 @@ class Conductor:
                                               why="diamagnetism is negligible here"))
 
 
-COPPER = Conductor("copper", 5.80e7)
-ALUMINIUM = Conductor("aluminium", 3.77e7)
-STAINLESS_304 = Conductor("stainless_304", 1.39e6)
-GALINSTAN = Conductor("galinstan", 3.46e6)
+COPPER = Conductor("copper", conductivity=5.80e7)
+ALUMINIUM = Conductor("aluminium", conductivity=3.77e7)
+STAINLESS_304 = Conductor("stainless_304", conductivity=1.39e6)
+GALINSTAN = Conductor("galinstan", conductivity=3.46e6)
 
 #: The built-in materials by name.
 MATERIALS: dict[str, Conductor] = {m.name: m for m in (COPPER, ALUMINIUM, STAINLESS_304,

@@ -159,7 +159,7 @@ def conform(f: Filament, backbone, start=0.0, placement: str = "top",
     pts = np.array(points)
     if f.closed:
         pts = pts[:-1]
-    return Filament(pts, f.wire_radius, closed=f.closed, conductor=f.conductor,
+    return Filament(pts, wire_radius=f.wire_radius, closed=f.closed, conductor=f.conductor,
                     name=f.name if name is None else name, arcs=tuple(arcs))
 
 
@@ -194,7 +194,8 @@ def _append_piece(points, arcs, backbone, q0, q1, start, placement, side, wire_r
         e1 = (points[first] - centre) / radius
         forward = 1.0 if (q1[0] - q0[0]) * kappa > 0 else -1.0
         e2 = forward * np.cross([0.0, 0.0, 1.0], e1)
-        arcs.append(Arc(first, first + n, centre, radius, e1, e2, sweep))
+        arcs.append(Arc(first=first, stop=first + n, center=centre, radius=radius, e1=e1, e2=e2,
+                        sweep=sweep))
 
 
 def place_rigid(f: Filament, backbone, s, placement: str = "top", side_offset=0.0,
@@ -235,7 +236,8 @@ def place_rigid(f: Filament, backbone, s, placement: str = "top", side_offset=0.
         axes = np.column_stack([tangent, wall * up, -wall * normal])
         origin = pos - wall * (side_offset + height) * normal
     points = f.points @ axes.T + origin
-    arcs = tuple(Arc(a.first, a.stop, axes @ a.center + origin, a.radius, axes @ a.e1,
-                     axes @ a.e2, a.sweep) for a in f.arcs)
-    return Filament(points, f.wire_radius, closed=f.closed, conductor=f.conductor,
+    arcs = tuple(Arc(first=a.first, stop=a.stop, center=axes @ a.center + origin,
+                     radius=a.radius, e1=axes @ a.e1, e2=axes @ a.e2, sweep=a.sweep)
+                 for a in f.arcs)
+    return Filament(points, wire_radius=f.wire_radius, closed=f.closed, conductor=f.conductor,
                     name=f.name if name is None else name, arcs=arcs)

@@ -195,11 +195,12 @@ def rectangular_winding(length, width, turns, pitch, wire_radius, winding, corne
             if stop < len(cut) - 1:  # the whole corner survived the cut
                 e1 = np.array([np.cos(start), np.sin(start), 0.0])
                 e2 = np.array([-np.sin(start), np.cos(start), 0.0])
-                arcs.append(Arc(offset + first, offset + stop, np.array([cx, cy, z]), radius,
-                                e1, e2, 0.5 * np.pi))
+                arcs.append(Arc(first=offset + first, stop=offset + stop,
+                                center=np.array([cx, cy, z]), radius=radius, e1=e1, e2=e2,
+                                sweep=0.5 * np.pi))
         offset += len(cut)
-    return Filament(np.concatenate(pieces), a, closed=False, conductor=conductor, name=name,
-                    arcs=tuple(arcs))
+    return Filament(np.concatenate(pieces), wire_radius=a, closed=False, conductor=conductor,
+                    name=name, arcs=tuple(arcs))
 
 
 def _rounded_rectangle(lx: float, wy: float, r: float, wire_radius: float):

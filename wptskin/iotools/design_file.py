@@ -296,8 +296,9 @@ def parse_design(data: bytes | str, path: str = "<string>") -> Design:
 
 def _build(v: dict, lines: KeyLines, path: str, sha256: str) -> Design:
     """Turn converted values into a Design, locating any range error at its key."""
-    extra = {name: _located(lambda t=table, n=name: Conductor(n, t["conductivity"],
-                                                               t["relative_permeability"]),
+    extra = {name: _located(lambda t=table, n=name: Conductor(
+                                n, conductivity=t["conductivity"],
+                                relative_permeability=t["relative_permeability"]),
                             ("conductors", name))
              for name, table in (v["conductors"] or {}).items()}
 
