@@ -258,7 +258,7 @@ def loop_matrix(body: Body) -> scipy.sparse.csc_matrix:
     return scipy.sparse.csc_matrix((vals, (rows, cols)), shape=(len(edges), m))
 
 
-@dataclass(frozen=True, eq=False)
+@dataclass(frozen=True, eq=False, kw_only=True)
 class MetalSolution:
     """The coils' impedance change and the induced currents at one or more frequencies.
 
@@ -361,7 +361,7 @@ def solve_metal(coils: Sequence[Filament], bodies: Sequence[Body], frequency,
             i_m = -scipy.linalg.lu_solve(system.factor(f), z_mc)  # loop currents per amp
             dz[k] = z_mc.T @ i_m
             transfer[k] = system.c @ i_m
-    return MetalSolution(freq, dz, tuple(body_list), transfer)
+    return MetalSolution(frequency=freq, dz=dz, bodies=tuple(body_list), transfer=transfer)
 
 
 class _MeshSystem:

@@ -151,7 +151,7 @@ def quality_factor(f: Filament, frequency) -> float:
     return 2 * np.pi * freq * self_inductance(f, freq) / ac_resistance(f, freq)
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class _ProximityGeometry:
     """What the proximity effect of a filament needs from its geometry (per ampere).
 
@@ -201,8 +201,10 @@ def _proximity_geometry(f: Filament) -> _ProximityGeometry:
                              np.einsum("pi,pi->p", background, frames[rows, 0]),
                              np.einsum("pi,pi->p", background, frames[rows, 1])])
         sections.append((key, np.einsum("p,ps,pt->st", weights[rows], v, v)))
-    geometry = _ProximityGeometry(float(np.sum(weights)), float(weights @ squared),
-                                  float(weights[lone] @ squared[lone]), tuple(sections))
+    geometry = _ProximityGeometry(length=float(np.sum(weights)),
+                                  field_squared=float(weights @ squared),
+                                  lone_field_squared=float(weights[lone] @ squared[lone]),
+                                  cross_sections=tuple(sections))
     _GEOMETRY[f] = (settings, geometry)
     return geometry
 
