@@ -255,4 +255,5 @@ def test_part_kinds():
 @pytest.mark.parametrize("table", [[(0, 1), (1,)], [("a", 1)]])
 def test_ragged_or_text_tables_are_input_errors(table):
     with pytest.raises(InputError, match="`dropout` must be rows of"):
-        LinearRegulator("x", 5.0, table, ((0, 0),), 26, 1.5)
+        LinearRegulator("x", output_voltage=5.0, dropout=table, ground_current=((0, 0),),
+                        max_input_voltage=26, current_limit=1.5)

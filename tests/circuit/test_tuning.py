@@ -254,7 +254,7 @@ def test_e24_rounding_cost_with_detuning():
     z = coils()
     tuned = compensate(z, F, "SS")
     rounded = [round_to_e_series(c.capacitance, "E24") for c in tuned]
-    fixed = tuple(Compensation("series", r.value) for r in rounded)
+    fixed = tuple(Compensation("series", capacitance=r.value) for r in rounded)
     cost = detuning_cost(z, F, 10.0, fixed, tuned)
     shift = [F * r.relative_frequency_shift for r in rounded]
     assert cost.resonance_shift == pytest.approx(shift, rel=1e-9, abs=0)

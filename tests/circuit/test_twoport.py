@@ -30,14 +30,14 @@ def coils(l1=L1, r1=R1, l2=L2, r2=R2, m=M, omega=W):
 
 
 def series_caps(l1=L1, l2=L2, omega=W, esr=0.0):
-    return (Compensation("series", 1 / (omega**2 * l1), esr),
-            Compensation("series", 1 / (omega**2 * l2), esr))
+    return (Compensation("series", capacitance=1 / (omega**2 * l1), esr=esr),
+            Compensation("series", capacitance=1 / (omega**2 * l2), esr=esr))
 
 
 def caps(topologies, c1=1 / (W**2 * L1), c2=1 / (W**2 * L2), esr1=0.0, esr2=0.0):
     t1, t2 = topologies
-    return (None if t1 is None else Compensation(t1, c1, esr1),
-            None if t2 is None else Compensation(t2, c2, esr2))
+    return (None if t1 is None else Compensation(t1, capacitance=c1, esr=esr1),
+            None if t2 is None else Compensation(t2, capacitance=c2, esr=esr2))
 
 
 # --- hand-computed series-series link at resonance ------------------------------------------
@@ -213,7 +213,7 @@ def test_vectorised_over_frequency_and_load():
     assert op.coil_current.shape == op.capacitor_voltage.shape == (5, 2)
     assert op.input_power.shape == (5,)
     # Capacitances broadcast too: three RX capacitors at one frequency.
-    sweep = Compensation("series", np.array([0.9, 1.0, 1.1]) / (W**2 * L2))
+    sweep = Compensation("series", capacitance=np.array([0.9, 1.0, 1.1]) / (W**2 * L2))
     assert efficiency_at_load(coils(), F, 10.0, rx=sweep).shape == (3,)
 
 
@@ -253,7 +253,8 @@ def test_series_series_currents_voltages_and_power_factor():
     # Detuned TX (+10 % capacitance): pf = R / sqrt(R^2 + X^2), X = w L1 - 1/(w C).
     c1 = 1.1 / (W**2 * L1)
     x = W * L1 - 1 / (W * c1)
-    op = operating_point(z, F, r_load, Compensation("series", c1), rx, source_voltage=10.0)
+    op = operating_point(z, F, r_load, Compensation("series", capacitance=c1), rx,
+                         source_voltage=10.0)
     assert op.power_factor == pytest.approx(zin / np.hypot(zin, x), rel=1e-12, abs=0)
     assert np.angle(op.input_impedance) > 0  # inductive: the current lags
 
@@ -265,8 +266,8 @@ def test_detuning_cost_is_zero_for_unchanged_coils():
     # the same numbers up to rounding, so nothing is lost.
     z = coils()
     fixed = series_caps()
-    tuned = (Compensation("series", 1 / (W * z[0, 0].imag)),
-             Compensation("series", 1 / (W * z[1, 1].imag)))
+    tuned = (Compensation("series", capacitance=1 / (W * z[0, 0].imag)),
+             Compensation("series", capacitance=1 / (W * z[1, 1].imag)))
     cost = detuning_cost(z, F, 10.0, fixed, tuned)
     assert cost.efficiency_loss == pytest.approx(0.0, abs=1e-14)
     assert cost.load_power_ratio == pytest.approx(1.0, rel=1e-12, abs=0)
@@ -325,15 +326,15 @@ def test_metal_near_the_rx_costs_efficiency_and_retuning_recovers_it():
 
 def test_bad_compensation():
     with pytest.raises(InputError, match=r"`topology` must be one of 'series', 'parallel'"):
-        Compensation("shunt", 1e-10)
+        Compensation("shunt", capacitance=1e-10)
     with pytest.raises(InputError, match=r"`capacitance` must be finite and positive \[F\]"):
-        Compensation("series", -1e-10)
+        Compensation("series", capacitance=-1e-10)
     with pytest.raises(InputError, match=r"`capacitance` must be finite and positive"):
-        Compensation("series", [1e-10, np.inf])
+        Compensation("series", capacitance=[1e-10, np.inf])
     with pytest.raises(InputError, match=r"`esr` must be finite and non-negative \[ohm\]"):
-        Compensation("series", 1e-10, esr=-0.1)
+        Compensation("series", capacitance=1e-10, esr=-0.1)
     with pytest.raises(InputError, match="`capacitance` must be a capacitance"):
-        Compensation("series", "220 nH")
+        Compensation("series", capacitance="220 nH")
 
 
 def test_bad_link_inputs():
@@ -355,7 +356,8 @@ def test_bad_link_inputs():
     with pytest.raises(InputError, match="must broadcast against the leading axes of `z`"):
         efficiency_at_load(np.stack([z] * 3), [F, F], 10.0)
     with pytest.raises(InputError, match="must broadcast.*rx.capacitance"):
-        efficiency_at_load(z, [F, F], 10.0, rx=Compensation("series", [1e-10, 2e-10, 3e-10]))
+        efficiency_at_load(z, [F, F], 10.0,
+                           rx=Compensation("series", capacitance=[1e-10, 2e-10, 3e-10]))
     with pytest.warns(WptskinWarning, match="negative resistance"):
         efficiency_at_load(coils(r1=-0.1), F, 10.0)
 

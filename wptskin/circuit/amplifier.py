@@ -41,7 +41,7 @@ def fundamental_amplitude(amplifier: ClassDAmplifier, supply_voltage: float) -> 
     return (2.0 if amplifier.bridge == "half" else 4.0) / np.pi * float(supply_voltage)
 
 
-@dataclass(frozen=True, repr=False)
+@dataclass(frozen=True, repr=False, kw_only=True)
 class AmplifierLoss(Display):
     """The amplifier's losses [W] at one operating point.
 

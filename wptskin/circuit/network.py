@@ -118,7 +118,7 @@ FEASIBILITY_RTOL = 1e-10
 CERTIFY_RTOL = 1e-12
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class NetworkEfficiency:
     """Efficiency of a multi-coil link at given loads.
 
@@ -155,7 +155,7 @@ class NetworkEfficiency:
         return _power_split(self.load_fractions)
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class NetworkMaxEfficiency:
     """Maximum efficiency of a multi-coil link over the loads, and the optimum.
 

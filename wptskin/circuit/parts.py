@@ -13,7 +13,7 @@ the record's ``source``.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import KW_ONLY, dataclass
 
 import numpy as np
 
@@ -54,6 +54,7 @@ class Diode:
     """
 
     name: str
+    _: KW_ONLY
     saturation_current: float
     emission_coefficient: float
     series_resistance: float
@@ -110,6 +111,7 @@ class Switch:
     """
 
     name: str
+    _: KW_ONLY
     on_resistance: float
     gate_charge: float
     gate_voltage: float = 5.0
@@ -144,6 +146,7 @@ class ClassDAmplifier:
     """
 
     name: str
+    _: KW_ONLY
     switch: Switch
     bridge: str = "full"
     overhead_power: float = 0.0
@@ -206,6 +209,7 @@ class LinearRegulator:
     """
 
     name: str
+    _: KW_ONLY
     output_voltage: float
     dropout: tuple
     ground_current: tuple
@@ -246,6 +250,7 @@ class BatteryManager:
     """
 
     name: str
+    _: KW_ONLY
     path_efficiency: float
     charge_efficiency: float
     boost_efficiency: float
@@ -279,6 +284,7 @@ class Battery:
     """
 
     name: str
+    _: KW_ONLY
     capacity: float
     voltage: float
     source: str = ""

@@ -43,7 +43,7 @@ _THETA = (_NODES + 1) * np.pi / 2  # nodes on (0, pi)
 _W = _WEIGHTS * np.pi / 2
 
 
-@dataclass(frozen=True, repr=False)
+@dataclass(frozen=True, repr=False, kw_only=True)
 class RectifierPoint(Display):
     """The bridge at one DC operating point.
 

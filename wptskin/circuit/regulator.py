@@ -47,7 +47,7 @@ def minimum_input_voltage(regulator: LinearRegulator, output_current: float) -> 
     return regulator.output_voltage + dropout_voltage(regulator, output_current)
 
 
-@dataclass(frozen=True, repr=False)
+@dataclass(frozen=True, repr=False, kw_only=True)
 class RegulatorPoint(Display):
     """The regulator at one operating point (SI units).
 
@@ -90,5 +90,7 @@ def regulator_point(regulator: LinearRegulator, input_voltage: float,
                   and i_out <= regulator.current_limit)
     v_out = regulator.output_voltage if regulating else max(
         min(v_in - drop, regulator.output_voltage), 0.0)
-    return RegulatorPoint(v_in, v_out, i_out, i_gnd, i_out + i_gnd, bool(regulating),
-                          (v_in - v_out) * i_out + v_in * i_gnd)
+    return RegulatorPoint(input_voltage=v_in, output_voltage=v_out, output_current=i_out,
+                          ground_current=i_gnd, input_current=i_out + i_gnd,
+                          in_regulation=bool(regulating),
+                          loss=(v_in - v_out) * i_out + v_in * i_gnd)

@@ -349,7 +349,8 @@ def compensate(z, frequency, topology, load_resistance=None) -> tuple[Compensati
     caps = topology_capacitances(inductance[..., 0, 0], inductance[..., 1, 1],
                                  inductance[..., 0, 1], frequency, topology, load_resistance)
     kinds = {"S": "series", "P": "parallel"}
-    return Compensation(kinds[topology[0]], caps.tx), Compensation(kinds[topology[1]], caps.rx)
+    return (Compensation(kinds[topology[0]], capacitance=caps.tx),
+            Compensation(kinds[topology[1]], capacitance=caps.rx))
 
 
 def e_series(series="E24") -> np.ndarray:

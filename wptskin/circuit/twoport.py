@@ -19,15 +19,15 @@ A series-series link at resonance (L_TX = 2.5 uH, L_RX = 2.1 uH, M = 0.17 uH):
 >>> w = 2 * np.pi * f
 >>> z = np.array([[1.5 + 1j * w * 2.5e-6, 1j * w * 0.17e-6],
 ...               [1j * w * 0.17e-6, 0.7 + 1j * w * 2.1e-6]])
->>> tx = Compensation("series", 1 / (w**2 * 2.5e-6))
->>> rx = Compensation("series", 1 / (w**2 * 2.1e-6))
+>>> tx = Compensation("series", capacitance=1 / (w**2 * 2.5e-6))
+>>> rx = Compensation("series", capacitance=1 / (w**2 * 2.1e-6))
 >>> round(float(efficiency_at_load(z, f, 10.0, tx, rx)), 4)
 0.7156
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import KW_ONLY, dataclass
 from typing import NamedTuple
 
 import numpy as np
@@ -76,7 +76,7 @@ class Compensation:
     Examples
     --------
     >>> import numpy as np
-    >>> c = Compensation("series", "220 pF", esr=0.1)
+    >>> c = Compensation("series", capacitance="220 pF", esr=0.1)
     >>> c.capacitance
     2.2e-10
     >>> np.round(c.impedance(6.78e6), 2)
@@ -84,6 +84,7 @@ class Compensation:
     """
 
     topology: str
+    _: KW_ONLY
     capacitance: float | np.ndarray
     esr: float | np.ndarray = 0.0
 
@@ -101,7 +102,7 @@ class Compensation:
         return self.esr + 1 / (1j * omega * self.capacitance)
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class OperatingPoint:
     """Voltages, currents and powers of a driven link (peak phasors).
 
@@ -167,7 +168,7 @@ class ResistiveOptimum(NamedTuple):
     efficiency: np.ndarray
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class DetuningCost:
     """What capacitors that do not fit the coils cost, against capacitors that do.
 
@@ -244,7 +245,7 @@ def compensated_z(z, frequency, tx: Compensation | None = None,
     >>> w = 2 * np.pi * 6.78e6
     >>> z = np.array([[1.5 + 1j * w * 2.5e-6, 1j * w * 0.17e-6],
     ...               [1j * w * 0.17e-6, 0.7 + 1j * w * 2.1e-6]])
-    >>> zc = compensated_z(z, 6.78e6, rx=Compensation("series", 1 / (w**2 * 2.1e-6)))
+    >>> zc = compensated_z(z, 6.78e6, rx=Compensation("series", capacitance=1 / (w**2 * 2.1e-6)))
     >>> np.round(zc[1, 1], 9)
     np.complex128(0.7+0j)
     """
@@ -286,8 +287,8 @@ def input_impedance(z, frequency, load, tx: Compensation | None = None,
     >>> w = 2 * np.pi * 6.78e6
     >>> z = np.array([[1.5 + 1j * w * 2.5e-6, 1j * w * 0.17e-6],
     ...               [1j * w * 0.17e-6, 0.7 + 1j * w * 2.1e-6]])
-    >>> tx = Compensation("series", 1 / (w**2 * 2.5e-6))
-    >>> rx = Compensation("series", 1 / (w**2 * 2.1e-6))
+    >>> tx = Compensation("series", capacitance=1 / (w**2 * 2.5e-6))
+    >>> rx = Compensation("series", capacitance=1 / (w**2 * 2.1e-6))
     >>> np.round(input_impedance(z, 6.78e6, 10.0, tx, rx), 3)
     np.complex128(6.402-0j)
     """
@@ -335,7 +336,7 @@ def efficiency_at_load(z, frequency, load, tx: Compensation | None = None,
     >>> w = 2 * np.pi * 6.78e6
     >>> z = np.array([[1.5 + 1j * w * 2.5e-6, 1j * w * 0.17e-6],
     ...               [1j * w * 0.17e-6, 0.7 + 1j * w * 2.1e-6]])
-    >>> rx = Compensation("series", 1 / (w**2 * 2.1e-6))
+    >>> rx = Compensation("series", capacitance=1 / (w**2 * 2.1e-6))
     >>> np.round(efficiency_at_load(z, 6.78e6, [5.0, 10.0, 20.0], rx=rx), 3)
     array([0.754, 0.716, 0.607])
     """
@@ -383,8 +384,8 @@ def operating_point(z, frequency, load, tx: Compensation | None = None,
     >>> w = 2 * np.pi * 6.78e6
     >>> z = np.array([[1.5 + 1j * w * 2.5e-6, 1j * w * 0.17e-6],
     ...               [1j * w * 0.17e-6, 0.7 + 1j * w * 2.1e-6]])
-    >>> tx = Compensation("series", 1 / (w**2 * 2.5e-6))
-    >>> rx = Compensation("series", 1 / (w**2 * 2.1e-6))
+    >>> tx = Compensation("series", capacitance=1 / (w**2 * 2.5e-6))
+    >>> rx = Compensation("series", capacitance=1 / (w**2 * 2.1e-6))
     >>> z_s = input_impedance(z, 6.78e6, 10.0, tx, rx)  # a matched source
     >>> op = operating_point(z, 6.78e6, 10.0, tx, rx, available_power=1.0,
     ...                      source_impedance=z_s)
@@ -446,7 +447,7 @@ def best_resistive_load(z, frequency, tx: Compensation | None = None,
     >>> w = 2 * np.pi * 6.78e6
     >>> z = np.array([[1.5 + 1j * w * 2.5e-6, 1j * w * 0.17e-6],
     ...               [1j * w * 0.17e-6, 0.7 + 1j * w * 2.1e-6]])
-    >>> rx = Compensation("series", 1 / (w**2 * 2.1e-6))
+    >>> rx = Compensation("series", capacitance=1 / (w**2 * 2.1e-6))
     >>> opt = best_resistive_load(z, 6.78e6, rx=rx)
     >>> round(float(opt.resistance), 3), round(float(opt.efficiency), 4)
     (4.997, 0.7542)
@@ -505,8 +506,8 @@ def detuning_cost(z, frequency, load, fixed: tuple[Compensation | None, Compensa
     ...     return np.array([[1.5 + 1j * w * l_tx, 1j * w * 0.17e-6],
     ...                      [1j * w * 0.17e-6, 0.7 + 1j * w * 2.1e-6]])
     >>> def caps(l_tx):
-    ...     return (Compensation("series", 1 / (w**2 * l_tx)),
-    ...             Compensation("series", 1 / (w**2 * 2.1e-6)))
+    ...     return (Compensation("series", capacitance=1 / (w**2 * l_tx)),
+    ...             Compensation("series", capacitance=1 / (w**2 * 2.1e-6)))
     >>> cost = detuning_cost(coils(2.575e-6), f, 10.0, caps(2.5e-6), caps(2.575e-6))
     >>> round(float(cost.efficiency_loss), 12), round(float(cost.load_power_ratio), 3)
     (0.0, 0.801)
