@@ -180,11 +180,15 @@ def experiments(design: Design, group: str) -> list[Experiment]:
     if group == "distance":
         motors = any(m.under_units for m in design.metal)
         return [Experiment(f"distance_{1000 * d:g}mm{'_units' if units else ''}",
-                           "distance", Conditions(d, "straight", None, "none", units))
+                           group="distance",
+                           conditions=Conditions(distance=d, posture="straight", object="none",
+                                                 joint_units=units))
                 for d in distance_values(design) for units in (False, True)[:1 + motors]]
     if group == "objects":
-        return [Experiment(f"object_{name.replace(' ', '_')}", "objects",
-                           Conditions(design.tx_rx_distance, "straight", None, name, False))
+        return [Experiment(f"object_{name.replace(' ', '_')}", group="objects",
+                           conditions=Conditions(distance=design.tx_rx_distance,
+                                                 posture="straight", object=name,
+                                                 joint_units=False))
                 for name in object_names(design)]
     raise InputError(f"`group` must be 'distance' or 'objects'; got {group!r}.")
 

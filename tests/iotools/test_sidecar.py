@@ -44,13 +44,16 @@ def test_everything_is_optional(tmp_path):
 
 def test_round_trip_and_never_overwrites(tmp_path):
     car = Sidecar(description="x", ports=("tx", "unit 2"), capacitors=False, synthetic=True,
-                  source="model", conditions=Conditions(0.005, "S", 0.09, "wood", False))
+                  source="model", conditions=Conditions(distance=0.005, posture="S",
+                                                        bend_radius=0.09, object="wood",
+                                                        joint_units=False))
     path = write_sidecar(tmp_path / "a.toml", car)
     back = read_sidecar(path)
     assert back == Sidecar(path=str(path), **{k: getattr(car, k) for k in (
         "description", "ports", "capacitors", "synthetic", "source", "licence")},
-        conditions=Conditions(pytest.approx(0.005, rel=1e-12, abs=0), "S",
-                              pytest.approx(0.09, rel=1e-12, abs=0), "wood", False))
+        conditions=Conditions(distance=pytest.approx(0.005, rel=1e-12, abs=0), posture="S",
+                              bend_radius=pytest.approx(0.09, rel=1e-12, abs=0), object="wood",
+                              joint_units=False))
     before = path.read_bytes()
     with pytest.raises(InputError, match="never overwritten"):
         write_sidecar(path, Sidecar())

@@ -55,42 +55,47 @@ def test_the_papers_experiments(design, kanada):
 
 
 def test_experiment_links(design):
-    units = experiment_link(design, Experiment("x", "distance", Conditions(
-        0.015, "straight", None, "none", True)))
+    units = experiment_link(design, Experiment("x", group="distance", conditions=Conditions(
+        distance=0.015, posture="straight", object="none", joint_units=True)))
     assert len(units.bodies) == 3 and units.design.tx_rx_distance == 0.015
-    pipe = experiment_link(design, Experiment("p", "objects", Conditions(
-        0.01, "straight", None, "metal pipe", False)))
+    pipe = experiment_link(design, Experiment("p", group="objects", conditions=Conditions(
+        distance=0.01, posture="straight", object="metal pipe", joint_units=False)))
     assert [b.name for b in pipe.bodies] == ["pipe"]
-    wood = experiment_link(design, Experiment("w", "objects", Conditions(
-        0.01, "straight", None, "wood", False)))
+    wood = experiment_link(design, Experiment("w", group="objects", conditions=Conditions(
+        distance=0.01, posture="straight", object="wood", joint_units=False)))
     assert wood.halfspace is not None and wood.bodies == ()
     with pytest.raises(InputError, match="`object` must be one of"):
-        experiment_link(design, Experiment("q", "objects", Conditions(object="glass")))
+        experiment_link(design, Experiment("q", group="objects",
+                                           conditions=Conditions(object="glass")))
     with pytest.raises(InputError, match="only on the straight body"):
-        experiment_link(design, Experiment("q", "bending", Conditions(
-            0.01, "C", 0.03, "none", True)))
+        experiment_link(design, Experiment("q", group="bending", conditions=Conditions(
+            distance=0.01, posture="C", bend_radius=0.03, object="none", joint_units=True)))
 
 
 def efficiency(design, conditions):
-    z = synthetic_impedance(design, Experiment("e", "x", conditions), F0)
+    z = synthetic_impedance(design, Experiment("e", group="x", conditions=conditions), F0)
     return float(two_port(F0, z).efficiency[0])
 
 
 def test_noise_free_trends_are_physical(design):
     # farther is worse; motors under the RX cost a little; the pipe costs much; a
     # non-conducting board nothing (the paper: "almost the same" and a 13.4 % drop)
-    bare = [efficiency(design, Conditions(d, "straight", None, "none", False))
+    bare = [efficiency(design, Conditions(distance=d, posture="straight", object="none",
+                                          joint_units=False))
             for d in (0.005, 0.01, 0.015, 0.02)]
-    units = [efficiency(design, Conditions(d, "straight", None, "none", True))
+    units = [efficiency(design, Conditions(distance=d, posture="straight", object="none",
+                                           joint_units=True))
              for d in (0.005, 0.01, 0.015, 0.02)]
     assert np.all(np.diff(bare) < 0) and np.all(np.diff(units) < 0)
     assert np.all(np.array(units) < np.array(bare))
     assert np.all(np.array(bare) - np.array(units) < 0.06)
     ref = bare[1]
     with pytest.warns(Warning, match="not parallel to the surface"):
-        wood = efficiency(design, Conditions(0.01, "straight", None, "wood", False))
+        wood = efficiency(design, Conditions(distance=0.01, posture="straight", object="wood",
+                                             joint_units=False))
     assert abs(wood - ref) < 1e-3
-    pipe = efficiency(design, Conditions(0.01, "straight", None, "metal pipe", False))
+    pipe = efficiency(design, Conditions(distance=0.01, posture="straight", object="metal pipe",
+                                         joint_units=False))
     assert ref - pipe > 0.05
 
 

@@ -44,7 +44,7 @@ __all__ = ["ChainSimulation", "simulate_chain"]
 SETTLING_TOLERANCE = 0.01
 
 
-@dataclass(frozen=True, eq=False)
+@dataclass(frozen=True, eq=False, kw_only=True)
 class ChainSimulation:
     """Period-averaged results of a transient simulation of a :class:`~.ChainCircuit`.
 

@@ -15,7 +15,7 @@ sidecar, power-table and sweep-file readers.
 from __future__ import annotations
 
 import difflib
-from dataclasses import dataclass, field
+from dataclasses import KW_ONLY, dataclass, field
 from numbers import Real
 
 from wptskin.errors import InputError, UnitError
@@ -52,6 +52,7 @@ class Quantity:
     """A string with units of ``dimension``, converted to SI."""
 
     dimension: str
+    _: KW_ONLY
     required: bool = True
     default: str | None = None
 
@@ -67,7 +68,7 @@ class Quantity:
             raise SchemaError(err.message, path, type(err)) from err
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class Number:
     """A plain TOML number (integer or float)."""
 
@@ -80,7 +81,7 @@ class Number:
         return float(value)
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class Integer:
     """A TOML integer."""
 
@@ -93,7 +94,7 @@ class Integer:
         return value
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class Boolean:
     """A TOML boolean."""
 
@@ -106,7 +107,7 @@ class Boolean:
         return value
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class Text:
     """A TOML string."""
 
@@ -124,6 +125,7 @@ class Choice:
     """One string out of ``choices``."""
 
     choices: tuple[str, ...]
+    _: KW_ONLY
     required: bool = True
     default: str | None = None
 
@@ -139,6 +141,7 @@ class Table:
     """A table with a fixed set of keys; unknown keys are errors with a suggestion."""
 
     fields: dict = field(default_factory=dict)
+    _: KW_ONLY
     required: bool = True
     default: dict | None = None
 
@@ -177,6 +180,7 @@ class ArrayOfTables:
     """A TOML array of tables (``[[name]]``), each checked against ``item``."""
 
     item: Table
+    _: KW_ONLY
     required: bool = True
     default: list | None = None
 
@@ -192,6 +196,7 @@ class TableMap:
     """A table of user-named sub-tables, each checked against ``item``."""
 
     item: Table
+    _: KW_ONLY
     required: bool = False
     default: dict | None = None
 
@@ -210,6 +215,7 @@ class List:
     """
 
     item: object
+    _: KW_ONLY
     length: int | None = None
     required: bool = True
     default: list | None = None
@@ -229,6 +235,7 @@ class Pair:
 
     first: object
     second: object
+    _: KW_ONLY
     required: bool = True
     default: list | None = None
 
@@ -244,6 +251,7 @@ class Mapping:
     """A table of user-chosen keys, each value checked against ``item``."""
 
     item: object
+    _: KW_ONLY
     required: bool = False
     default: dict | None = None
 
@@ -259,6 +267,7 @@ class Raw:
     """Any TOML value of the given Python types, kept as it is (checked later)."""
 
     types: tuple = (str, int, float, bool)
+    _: KW_ONLY
     required: bool = True
     default: object = None
 

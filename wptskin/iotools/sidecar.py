@@ -110,7 +110,7 @@ SIDECAR_SCHEMA = s.Table({
 })
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class Conditions:
     """What a measurement was taken under; None where the sidecar does not say.
 
@@ -135,7 +135,7 @@ class Conditions:
     joint_units: bool | None = None
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class Sidecar:
     """A sidecar's contents.
 
@@ -211,9 +211,9 @@ def _build(values: dict, path: str) -> Sidecar:
                    capacitors=m.get("capacitors", True), series_capacitance=settings,
                    synthetic=m.get("synthetic", False),
                    source=m.get("source", ""), licence=m.get("licence", ""),
-                   conditions=Conditions(c.get("distance"), c.get("posture"),
-                                         c.get("bend_radius"), c.get("object"),
-                                         c.get("joint_units")))
+                   conditions=Conditions(distance=c.get("distance"), posture=c.get("posture"),
+                                         bend_radius=c.get("bend_radius"), object=c.get("object"),
+                                         joint_units=c.get("joint_units")))
 
 
 def read_sidecar(source) -> Sidecar:

@@ -104,7 +104,7 @@ def _optional_values(value, name: str, n: int, dimension: str) -> tuple[float | 
     return tuple(out)
 
 
-@dataclass(frozen=True, eq=False)
+@dataclass(frozen=True, eq=False, kw_only=True)
 class ChainCircuit:
     """The lumped circuit of a wireless power chain, ready to be written for SPICE.
 

@@ -51,7 +51,7 @@ _FORMATS = ("ri", "ma", "db")
 _EXTENSION = re.compile(r"\.([sSyYzZhHgG])(\d+)[pP]$")
 
 
-@dataclass(frozen=True, eq=False, repr=False)
+@dataclass(frozen=True, eq=False, repr=False, kw_only=True)
 class Measurement(Display):
     """A Touchstone measurement, checked and loaded.
 
@@ -80,7 +80,7 @@ class Measurement(Display):
     warnings: tuple[str, ...]
 
 
-@dataclass
+@dataclass(kw_only=True)
 class _Scan:
     """What the pre-scan learnt about the file."""
 
@@ -373,7 +373,8 @@ def _scan(path: Path, text: str) -> _Scan:
     if parameter in ("h", "g"):
         raise _fail(path, f"the parameter must be S, Y or Z; got {parameter.upper()} "
                     "(hybrid parameters are not supported).")
-    return _Scan(version, n_ports, parameter, resistance, comments, notes, text)
+    return _Scan(version=version, n_ports=n_ports, parameter=parameter, resistance=resistance,
+                 comments=comments, notes=notes, text=text)
 
 
 def _check_physics(network) -> list[str]:

@@ -27,7 +27,7 @@ from __future__ import annotations
 
 import dataclasses
 import hashlib
-from dataclasses import dataclass, field
+from dataclasses import KW_ONLY, dataclass, field
 from pathlib import Path
 
 import numpy as np
@@ -76,6 +76,7 @@ class Experiment:
     """
 
     name: str
+    _: KW_ONLY
     group: str
     conditions: Conditions = field(default_factory=Conditions)
 
@@ -92,19 +93,25 @@ def paper_experiments(design: Design) -> list[Experiment]:
     for d in (0.005, 0.010, 0.015, 0.020):
         for units in ((False, True) if motors else (False,)):
             out.append(Experiment(f"distance_{100 * d:.1f}cm{'_units' if units else ''}",
-                                  "distance", Conditions(d, "straight", None, "none", units)))
+                                  group="distance",
+                                  conditions=Conditions(distance=d, posture="straight",
+                                                        object="none", joint_units=units)))
     d0 = design.tx_rx_distance
-    out.append(Experiment("bending_straight", "bending",
-                          Conditions(d0, "straight", None, "none", False)))
+    out.append(Experiment("bending_straight", group="bending",
+                          conditions=Conditions(distance=d0, posture="straight", object="none",
+                                                joint_units=False)))
     for shape in ("C", "S"):
         for radius in (0.03, 0.06, 0.09):
-            out.append(Experiment(f"bending_{shape}_{100 * radius:.0f}cm", "bending",
-                                  Conditions(d0, shape, radius, "none", False)))
+            out.append(Experiment(f"bending_{shape}_{100 * radius:.0f}cm", group="bending",
+                                  conditions=Conditions(distance=d0, posture=shape,
+                                                        bend_radius=radius, object="none",
+                                                        joint_units=False)))
     objects = ["none", *NON_METALS] + (["metal pipe"] if any(
         m.name == "pipe" for m in design.metal) else [])
     for name in objects:
-        out.append(Experiment(f"object_{name.replace(' ', '_')}", "objects",
-                              Conditions(d0, "straight", None, name, False)))
+        out.append(Experiment(f"object_{name.replace(' ', '_')}", group="objects",
+                              conditions=Conditions(distance=d0, posture="straight", object=name,
+                                                    joint_units=False)))
     return out
 
 
