@@ -34,7 +34,7 @@ __all__ = ["IngestedFile", "ingest", "capacitor_settings", "summary_rows", "spec
            "experiment_groups", "SUMMARY_COLUMNS", "SPECTRUM_COLUMNS"]
 
 
-@dataclass(frozen=True, repr=False)
+@dataclass(frozen=True, repr=False, kw_only=True)
 class IngestedFile(Display):
     """One measurement file, its tags and what was extracted from it.
 
@@ -142,8 +142,8 @@ def ingest(paths, frequency=extract.DESIGN_FREQUENCY, window: int = 11,
                                                                        result.frequency.size))
         extracted = tuple(str(w.message) for w in caught
                           if issubclass(w.category, WptskinWarning))
-        out.append(IngestedFile(str(path), sidecar, result, point,
-                                tuple(measurement.warnings) + extracted))
+        out.append(IngestedFile(path=str(path), sidecar=sidecar, result=result, point=point,
+                                warnings=tuple(measurement.warnings) + extracted))
     return out
 
 

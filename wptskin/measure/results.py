@@ -29,7 +29,7 @@ __all__ = ["OnePortResult", "SeriesResonanceFit", "TwoPortResult", "PointEstimat
 EFFECTIVE_INDUCTANCE = "effective L = Im Z / omega (no capacitor fitted)"
 
 
-@dataclass(frozen=True, repr=False)
+@dataclass(frozen=True, repr=False, kw_only=True)
 class OnePortResult(Display):
     """L, R and Q of one port versus frequency.
 
@@ -85,7 +85,7 @@ class OnePortResult(Display):
         return self.frequency[self.unphysical]
 
 
-@dataclass(frozen=True, repr=False)
+@dataclass(frozen=True, repr=False, kw_only=True)
 class SeriesResonanceFit(Display):
     """A series R-L-C fitted to one port, Z = R + j(omega L - 1/(omega C)).
 
@@ -118,7 +118,7 @@ class SeriesResonanceFit(Display):
     n_points: int
 
 
-@dataclass(frozen=True, repr=False)
+@dataclass(frozen=True, repr=False, kw_only=True)
 class TwoPortResult(Display):
     """Self and mutual impedances, M, k, Q and maximum efficiency of a two-port.
 
@@ -218,7 +218,7 @@ class TwoPortResult(Display):
         return self.frequency[self.masked]
 
 
-@dataclass(frozen=True, repr=False)
+@dataclass(frozen=True, repr=False, kw_only=True)
 class PointEstimate(Display):
     """Values at one frequency from local polynomial least-squares fits.
 

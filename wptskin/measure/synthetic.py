@@ -171,7 +171,7 @@ def _metal_for(design: Design, name: str):
     return (near[0], False) if len(near) == 1 else (None, False)
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class _Plan:
     """What the model of some conditions is, before any field is computed."""
 
@@ -262,7 +262,8 @@ def _plan(design: Design, conditions, metal: bool, strict: bool) -> _Plan:
            and halfspace is None and set(present) == everything)
     if distance != design.tx_rx_distance:
         design = dataclasses.replace(design, tx_rx_distance=distance)
-    return _Plan(design, posture, radius, tuple(present), halfspace, own, tuple(notes))
+    return _Plan(design=design, posture=posture, bend_radius=radius, metal=tuple(present),
+                 halfspace=halfspace, own=own, notes=tuple(notes))
 
 
 def conditions_link(design: Design, conditions: Conditions | None = None,
