@@ -178,7 +178,7 @@ def cycle_rmse(lengths, alpha0, quarter_length, n_phases: int = 24, n_points: in
 
 # --- the paper's fitting study ------------------------------------------------------------
 
-@dataclass(frozen=True, eq=False)
+@dataclass(frozen=True, eq=False, kw_only=True)
 class FittingStudy:
     """Fitting errors of arc chains with N segments on a serpenoid (the paper's study).
 
@@ -381,6 +381,7 @@ def fitting_study(total_length=0.6, quarter_length=0.15, alpha0=0.7,
             lambda lengths=lengths: _fit_rmse(lengths, alpha0, quarter, phases, n_points,
                                               align),
             ("wptskin.posture.fitting", "wptskin.posture._wave")))
-    return FittingStudy(counts, total, quarter, alpha0, phases, np.array(equal),
-                        tuple(drawn), np.array(random), n_points, align, min_length,
-                        int(seed))
+    return FittingStudy(segment_counts=counts, total_length=total, quarter_length=quarter,
+                        alpha0=alpha0, phases=phases, equal_rmse=np.array(equal),
+                        random_lengths=tuple(drawn), random_rmse=np.array(random),
+                        n_points=n_points, align=align, min_length=min_length, seed=int(seed))

@@ -113,7 +113,7 @@ def obstacle_velocities(n_segments: int, held, speed) -> np.ndarray:
     return rate
 
 
-@dataclass(frozen=True, eq=False)
+@dataclass(frozen=True, eq=False, kw_only=True)
 class ObstacleSequence:
     """Time history of obstacle-aided locomotion.
 
@@ -262,5 +262,6 @@ def obstacle_sequence(initial_lengths, initial_angles, held, speed, duration, dt
         arr.setflags(write=False)
     resetting = ~travelling
     resetting.setflags(write=False)
-    return ObstacleSequence(times, lengths, angles, d, cycle, resetting, (j, k), travel_time,
-                            reset_duration)
+    return ObstacleSequence(times=times, lengths=lengths, angles=angles, d=d, cycle=cycle,
+                            resetting=resetting, held=(j, k), travel_time=travel_time,
+                            reset_duration=reset_duration)

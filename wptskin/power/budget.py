@@ -43,7 +43,7 @@ __all__ = ["UnitPower", "PowerBudget", "Chain", "unit_demand", "operating_point"
            "supply_for_power"]
 
 
-@dataclass(frozen=True, repr=False)
+@dataclass(frozen=True, repr=False, kw_only=True)
 class UnitPower(Display):
     """One joint unit's share of the budget.
 
@@ -78,7 +78,7 @@ class UnitPower(Display):
     browned_out: bool
 
 
-@dataclass(frozen=True, repr=False)
+@dataclass(frozen=True, repr=False, kw_only=True)
 class PowerBudget(Display):
     """Where every watt goes, at one operating point (SI units).
 
@@ -192,7 +192,7 @@ def output_capacitance(design: Design, link: Link) -> float:
     return 1.0 / ((2 * np.pi * design.frequency) ** 2 * l_loop)
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class Chain:
     """The link as the power chain sees it at the design frequency.
 
@@ -234,8 +234,9 @@ def chain_matrix(link: Link) -> Chain:
     c_out = output_capacitance(link.design, link)
     if c_out > 0:
         z[driven, driven] += 1 / (2j * np.pi * f * c_out)
-    return Chain(link.design, z, driven, link.indices("rx"),
-                 link.resistance(np.array([f]))[0], tuple(c.name for c in link.coils))
+    return Chain(design=link.design, z=z, driven=driven, rx=link.indices("rx"),
+                 resistance=link.resistance(np.array([f]))[0],
+                 names=tuple(c.name for c in link.coils))
 
 
 def _solve(z, driven, rx, source, r_source, admittances):
@@ -327,9 +328,10 @@ def solve_chain(chain: Chain, currents=None, charging=False) -> PowerBudget:
             manager_loss = board_in - load
         else:
             manager_loss = board_in - load - charge
-        units.append(UnitPower(design.units[k].name, float(load), float(manager_loss),
-                               float(charge), rp, p, complex(cur[i]),
-                               not rp.in_regulation))
+        units.append(UnitPower(name=design.units[k].name, load_power=float(load),
+                               manager_loss=float(manager_loss), charge_power=float(charge),
+                               regulator=rp, rectifier=p, coil_current=complex(cur[i]),
+                               browned_out=not rp.in_regulation))
     return PowerBudget(
         supply_voltage=spec.supply_voltage,
         supply_power=p_source - amp.conduction + amp.total,

@@ -38,7 +38,7 @@ __all__ = ["GaitPower", "gait_power", "GAIT_PERIOD"]
 GAIT_PERIOD = 8.0
 
 
-@dataclass(frozen=True, repr=False)
+@dataclass(frozen=True, repr=False, kw_only=True)
 class GaitPower(Display):
     """Power and charge of every joint unit over a gait (SI units).
 
@@ -222,6 +222,7 @@ def gait_power(design: Design, gait: str = "serpentine", steps: int = 16, cycles
             soc[k] = max(0.0, soc[k] - draw * step[t]
                          / (spec.battery.capacity * spec.battery.voltage))
         charge.append(soc.copy())
-    return GaitPower(gait, times, tuple(u.name for u in design.units), rows["board_input"],
-                     rows["load"], rows["cell"], np.array(charge), supply, brown)
+    return GaitPower(gait=gait, times=times, names=tuple(u.name for u in design.units),
+                     board_input=rows["board_input"], load=rows["load"], cell=rows["cell"],
+                     charge=np.array(charge), supply_power=supply, browned_out=brown)
 

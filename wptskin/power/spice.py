@@ -79,7 +79,7 @@ def chain_circuit(design: Design, budget: PowerBudget, link: Link | None = None
         initial_output_voltage=tuple(u.rectifier.dc_voltage for u in budget.units))
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class StageComparison:
     """One quantity from both models.
 
@@ -128,25 +128,32 @@ def compare_with_spice(design: Design, link: Link | None = None, settle_periods:
     amp = budget.amplifier
     extra = amp.zvs + amp.gate + amp.overhead
     ref = budget.supply_power
-    rows = [StageComparison("DC supply", "W", budget.supply_power, sim.supply_power + extra,
-                            ref),
-            StageComparison("amplifier output", "W", budget.amplifier_output_power,
-                            sim.amplifier_output_power, ref),
-            StageComparison("switch conduction", "W", amp.conduction, sim.switch_loss, ref)]
+    rows = [StageComparison(name="DC supply", unit="W", analytic=budget.supply_power,
+                            spice=sim.supply_power + extra, reference=ref),
+            StageComparison(name="amplifier output", unit="W",
+                            analytic=budget.amplifier_output_power,
+                            spice=sim.amplifier_output_power, reference=ref),
+            StageComparison(name="switch conduction", unit="W", analytic=amp.conduction,
+                            spice=sim.switch_loss, reference=ref)]
     for i, name in enumerate(budget.coil_names):
         if budget.coil_loss[i] > 0:
-            rows.append(StageComparison(f"coil {name}", "W", float(budget.coil_loss[i]),
-                                        float(sim.coil_loss[i]), ref))
+            rows.append(StageComparison(name=f"coil {name}", unit="W",
+                                        analytic=float(budget.coil_loss[i]),
+                                        spice=float(sim.coil_loss[i]), reference=ref))
     for k, unit in enumerate(budget.units):
         r = unit.rectifier
-        rows += [StageComparison(f"rectifier input {unit.name}", "W", r.input_power,
-                                 float(sim.rectifier_input_power[k]), ref),
-                 StageComparison(f"rectifier loss {unit.name}", "W", r.diode_loss,
-                                 float(sim.rectifier_loss[k]), ref),
-                 StageComparison(f"DC output {unit.name}", "W", r.dc_voltage * r.dc_current,
-                                 float(sim.dc_output_power[k]), ref),
-                 StageComparison(f"DC voltage {unit.name}", "V", r.dc_voltage,
-                                 float(sim.dc_voltage[k]), r.dc_voltage)]
+        rows += [StageComparison(name=f"rectifier input {unit.name}", unit="W",
+                                 analytic=r.input_power,
+                                 spice=float(sim.rectifier_input_power[k]), reference=ref),
+                 StageComparison(name=f"rectifier loss {unit.name}", unit="W",
+                                 analytic=r.diode_loss,
+                                 spice=float(sim.rectifier_loss[k]), reference=ref),
+                 StageComparison(name=f"DC output {unit.name}", unit="W",
+                                 analytic=r.dc_voltage * r.dc_current,
+                                 spice=float(sim.dc_output_power[k]), reference=ref),
+                 StageComparison(name=f"DC voltage {unit.name}", unit="V",
+                                 analytic=r.dc_voltage,
+                                 spice=float(sim.dc_voltage[k]), reference=r.dc_voltage)]
     return rows
 
 
