@@ -9,11 +9,11 @@ Examples
 --------
 >>> import numpy as np
 >>> from dataclasses import dataclass
->>> @dataclass(frozen=True, repr=False)
+>>> @dataclass(frozen=True, repr=False, kw_only=True)
 ... class Result(Display):
 ...     efficiency: float
 ...     coupling: np.ndarray
->>> Result(0.7753, np.linspace(0.07, 0.09, 11))
+>>> Result(efficiency=0.7753, coupling=np.linspace(0.07, 0.09, 11))
 Result(efficiency=0.7753, coupling=(11,) [0.07 .. 0.09])
 """
 
