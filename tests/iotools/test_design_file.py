@@ -68,7 +68,7 @@ def test_reads_from_a_binary_stream_and_from_text(kanada_text):
 
 
 def test_gap_is_surface_to_surface(tmp_path, edited_design):
-    path, _ = edited_design(('distance = "1 cm"', 'gap = "8.75 mm"'))
+    path, _ = edited_design(('tx_rx_distance = "1 cm"', 'gap = "8.75 mm"'))
     assert read_design(path).tx_rx_distance == pytest.approx(0.01)  # 8.75 + 1 + 0.25 mm
 
 
@@ -112,12 +112,14 @@ def test_user_defined_conductor(tmp_path, edited_design):
      '"22 cm"'),
     ((('name = "unit 2"', 'name = "unit 1"'),), InputError,
      r"`units` must have distinct names", "[[units]]"),
-    ((('distance = "1 cm"', 'distance = "1 mm"'),), InputError,
-     r"`layout.distance` must exceed the sum of the TX and RX wire radii", 'distance = "1 mm"'),
-    ((('distance = "1 cm"', 'distance = "1 cm"\ngap = "8 mm"'),), InputError,
-     r"`layout` must have exactly one of `distance`.*got both", "[layout]"),
-    ((('distance = "1 cm"', ''),), InputError,
-     r"`layout` must have exactly one of `distance`.*got neither", "[layout]"),
+    ((('tx_rx_distance = "1 cm"', 'tx_rx_distance = "1 mm"'),), InputError,
+     r"`layout.tx_rx_distance` must exceed the sum of the TX and RX wire radii",
+     'tx_rx_distance = "1 mm"'),
+    ((('tx_rx_distance = "1 cm"', 'tx_rx_distance = "1 cm"\ngap = "8 mm"'),), InputError,
+     r"`layout` must have exactly one of `tx_rx_distance`.*got tx_rx_distance and gap",
+     "[layout]"),
+    ((('tx_rx_distance = "1 cm"', ''),), InputError,
+     r"`layout` must have exactly one of `tx_rx_distance`.*got neither", "[layout]"),
     ((('schema_version = 1', 'schema_version = 2'),), InputError,
      r"`schema_version` must be between 1 and 1 \(the versions this wptskin reads\); got 2",
      "schema_version"),
@@ -231,3 +233,32 @@ def test_bad_optional_tables(tmp_path, old, new, error, message, fragment, edite
     with pytest.raises(error, match=message) as info:
         read_design(path)
     assert info.value.line == line_of(text, fragment)
+
+
+def test_the_old_key_layout_distance_is_read_with_a_warning(kanada, kanada_path):
+    text = kanada_path.read_text().replace('\ntx_rx_distance = "1 cm"', '\ndistance = "1 cm"')
+    line = text.splitlines().index('distance = "1 cm"') + 1
+    with pytest.warns(DeprecationWarning) as caught:
+        design = parse_design(text, path="d.toml")
+    assert [str(w.message) for w in caught] == [
+        f"d.toml:{line}: `layout.distance` is deprecated; use `layout.tx_rx_distance`"]
+    assert caught[0].filename == __file__
+    assert design.tx_rx_distance == kanada.tx_rx_distance
+    both = text.replace('\ndistance = "1 cm"', '\ndistance = "1 cm"\ntx_rx_distance = "1 cm"')
+    with pytest.warns(DeprecationWarning), pytest.raises(
+            InputError, match=r"exactly one of `tx_rx_distance`.*got tx_rx_distance and "
+            r"distance"):
+        parse_design(both, path="d.toml")
+
+
+def test_the_old_fit_group_layout_distance_is_read_with_a_warning(kanada_path, line_of):
+    text = kanada_path.read_text() + (
+        '\n[calibration.fit]\nmeasurement = "m.s2p"\nports = ["drive", "unit 1"]\n'
+        'parameters = ["extra_resistance", "layout.distance"]\n')
+    with pytest.warns(DeprecationWarning) as caught:
+        design = parse_design(text, path="d.toml")
+    line = line_of(text, 'parameters = ["extra_resistance", "layout.distance"]')
+    assert [str(w.message) for w in caught] == [
+        f"d.toml:{line}: `calibration.fit.parameters[1]` 'layout.distance' is deprecated; "
+        "use `layout.tx_rx_distance`"]
+    assert design.fit.parameters == ("extra_resistance", "layout.tx_rx_distance")

@@ -258,7 +258,7 @@ def test_a_touchstone_fit_of_the_pitch_supersedes_the_measured_inductance(kanada
      r"must not have 'inductance' replaced the model's L by a constant in every posture: "
      r"fit 'series_inductance'.*'tx.pitch' / 'rx.pitch'"),
     ({"parameters": ["layout.lateral_offset", "coupling_scale"]}, "describe the same error"),
-    ({"parameters": ["layout.distance", "distance_offset"]}, "describe the same error"),
+    ({"parameters": ["layout.tx_rx_distance", "distance_offset"]}, "describe the same error"),
 ])
 def test_bad_fit_groups(kanada, kwargs, match):
     link = Link.from_design(kanada)
@@ -339,8 +339,8 @@ def test_calibration_file_errors_name_key_and_line(old, new, match, line_of, cal
 
 
 def test_layout_lateral_offset_in_a_file(kanada, kanada_path):
-    text = kanada_path.read_text().replace('\ndistance = "1 cm"', '\ndistance = "1 cm"\n'
-                                           'lateral_offset = "3 mm"')
+    text = kanada_path.read_text().replace('\ntx_rx_distance = "1 cm"',
+                                           '\ntx_rx_distance = "1 cm"\nlateral_offset = "3 mm"')
     design = parse_design(text, path="d.toml")
     assert design.lateral_offset == pytest.approx(3e-3, rel=1e-12)
     rx = design.coils()[1].points.mean(axis=0) - kanada.coils()[1].points.mean(axis=0)

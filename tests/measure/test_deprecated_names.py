@@ -37,3 +37,19 @@ def test_point_estimate_of_mutual_is_that_of_mutual_inductance(result):
         old = est["mutual"]
     assert caught[0].filename == __file__
     assert old == est["mutual_inductance"] == est.values["mutual_inductance"]
+
+
+def test_fit_group_and_geometry_key_layout_distance_are_renamed_with_a_warning(kanada):
+    from wptskin.design import check_fit_parameters
+    from wptskin.measure.geometry_fit import with_geometry
+
+    with pytest.warns(DeprecationWarning, match=r"`fit parameter 'layout.distance'` is "
+                      r"deprecated; use `'layout.tx_rx_distance'`"):
+        groups = check_fit_parameters(["extra_resistance", "layout.distance"])
+    assert groups == ("extra_resistance", "layout.tx_rx_distance")
+    new = with_geometry(kanada, {"layout.tx_rx_distance": 0.012}, "here")
+    with pytest.warns(DeprecationWarning, match="use `'layout.tx_rx_distance'`") as caught:
+        old = with_geometry(kanada, {"layout.distance": 0.012}, "here")
+    assert caught[0].filename == __file__
+    assert old == new and old.tx_rx_distance == 0.012
+    assert old.calibration["rx"].geometry == (("layout.tx_rx_distance", 0.012, 0.01),)

@@ -282,7 +282,7 @@ def parser() -> argparse.ArgumentParser:
                            help="comma-separated parameter groups: terms added to the "
                            "model (extra_resistance, series_inductance, coupling_scale, "
                            "capacitance) or the geometry itself (tx.pitch, rx.pitch, "
-                           "layout.distance, layout.lateral_offset); 'none' to compare "
+                           "layout.tx_rx_distance, layout.lateral_offset); 'none' to compare "
                            "only (default with a file: extra_resistance,coupling_scale,"
                            "capacitance; without one: the design's [calibration.fit])")
     calibrate.add_argument("--band", nargs=2, type=_quantity("frequency", "--band"),

@@ -28,6 +28,7 @@ from wptskin.design.calibration import (
     FIT_PARAMETERS,
     GEOMETRY_PARAMETERS,
     REMOVED_FIT_PARAMETERS,
+    RENAMED_FIT_PARAMETERS,
     TARGET_PARAMETERS,
     Calibration,
     FitRequest,
@@ -50,4 +51,5 @@ __all__ = ["Winding", "JointUnit", "Tuning", "Calibration", "DriveLoop", "Metal"
            "COMPENSATIONS", "METAL_KINDS", "design_digest", "PowerSpec", "OptimiseSpec",
            "FitRequest", "check_fit_parameters", "FIT_PARAMETERS", "GEOMETRY_PARAMETERS",
            "COUPLING_PARAMETERS", "TARGET_PARAMETERS", "REMOVED_FIT_PARAMETERS",
+           "RENAMED_FIT_PARAMETERS",
            "PROXIMITY_MODELS"]

@@ -15,11 +15,11 @@ import numpy as np
 
 from wptskin import _validate
 from wptskin.design.parts import Winding
-from wptskin.errors import InputError
+from wptskin.errors import InputError, warn_renamed
 
 __all__ = ["Calibration", "FitRequest", "check_fit_parameters", "FIT_PARAMETERS",
            "GEOMETRY_PARAMETERS", "COUPLING_PARAMETERS", "TARGET_PARAMETERS",
-           "REMOVED_FIT_PARAMETERS"]
+           "REMOVED_FIT_PARAMETERS", "RENAMED_FIT_PARAMETERS"]
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -111,15 +111,21 @@ class Calibration:
 #: fitted, the geometry itself (:data:`GEOMETRY_PARAMETERS`).
 FIT_PARAMETERS = ("extra_resistance", "series_inductance", "coupling_scale",
                   "distance_offset", "capacitance", "tx.pitch", "rx.pitch",
-                  "layout.distance", "layout.lateral_offset")
+                  "layout.tx_rx_distance", "layout.lateral_offset")
 
 #: The groups that fit the design's geometry: the TX's and the RX's pitch, the TX-RX
 #: distance (``distance_offset`` is its older name) and the RX's lateral offset.
-GEOMETRY_PARAMETERS = ("tx.pitch", "rx.pitch", "layout.distance", "layout.lateral_offset")
+GEOMETRY_PARAMETERS = ("tx.pitch", "rx.pitch", "layout.tx_rx_distance",
+                       "layout.lateral_offset")
 
 #: Groups that each describe the error of the TX-RX mutual inductance: at most one a fit.
-COUPLING_PARAMETERS = ("coupling_scale", "distance_offset", "layout.distance",
+COUPLING_PARAMETERS = ("coupling_scale", "distance_offset", "layout.tx_rx_distance",
                        "layout.lateral_offset")
+
+#: Groups renamed (one name per quantity, issue 18), deprecated (kept one release), and
+#: their new names: the design file's key of the TX-RX distance is now
+#: ``layout.tx_rx_distance``.
+RENAMED_FIT_PARAMETERS = {"layout.distance": "layout.tx_rx_distance"}
 
 #: Groups that fit the design's measured L (``[calibration.tx]``/``[calibration.rx]``
 #: ``inductance``) when there is no measurement file.
@@ -139,7 +145,8 @@ def check_fit_parameters(parameters, measurement: bool = True) -> tuple[str, ...
     Parameters
     ----------
     parameters : str or sequence of str
-        Groups out of :data:`FIT_PARAMETERS`.
+        Groups out of :data:`FIT_PARAMETERS` (or a deprecated name of
+        :data:`RENAMED_FIT_PARAMETERS`, replaced by its new one with a DeprecationWarning).
     measurement : bool, optional
         Whether a measurement file is fitted; without one only the groups of
         :data:`TARGET_PARAMETERS` can be (they meet the design's measured L).
@@ -156,6 +163,11 @@ def check_fit_parameters(parameters, measurement: bool = True) -> tuple[str, ...
         needs one.
     """
     params = (parameters,) if isinstance(parameters, str) else tuple(parameters)
+    if any(p in RENAMED_FIT_PARAMETERS for p in params):
+        for p in params:
+            if p in RENAMED_FIT_PARAMETERS:
+                warn_renamed(f"fit parameter {p!r}", repr(RENAMED_FIT_PARAMETERS[p]))
+        params = tuple(RENAMED_FIT_PARAMETERS.get(p, p) for p in params)
     removed = [p for p in params if p in REMOVED_FIT_PARAMETERS]
     if removed:
         raise InputError(f"`parameters` must not have {REMOVED_FIT_PARAMETERS[removed[0]]}; "

@@ -28,7 +28,7 @@ commented example)::
     wire_radius = "0.25 mm"
 
     [layout]
-    distance = "1 cm"            # TX to RX, centreline to centreline; or `gap`
+    tx_rx_distance = "1 cm"      # TX to RX, centreline to centreline; or `gap`
 
     [[units]]                    # one table per joint unit, head to tail
     name = "unit 1"
@@ -78,6 +78,11 @@ effect model: ``"exact"``, the default, ``"ferreira"`` or ``"none"``; see
 :func:`wptskin.em.ac_resistance`).
 ``schema_version`` says which version a file was written for.
 
+Renamed keys (one name per quantity): ``layout.distance`` is now ``layout.tx_rx_distance``
+(:attr:`wptskin.design.Design.tx_rx_distance`) and the calibration group
+``layout.distance`` is ``layout.tx_rx_distance``; the old names are read one more release
+with a :class:`DeprecationWarning` naming the file, the line and the new name.
+
 Every fault raises :class:`~wptskin.errors.InputError` (or its subclass
 :class:`~wptskin.errors.UnitError` for units) or, for text that is not TOML,
 :class:`~wptskin.errors.FileFormatError`, each with ``path`` and ``line``.
@@ -88,6 +93,7 @@ from __future__ import annotations
 import hashlib
 import os
 import re
+import warnings
 
 from wptskin.design import (
     COMPENSATIONS,
@@ -95,6 +101,7 @@ from wptskin.design import (
     METAL_KINDS,
     PROXIMITY_MODELS,
     REMOVED_FIT_PARAMETERS,
+    RENAMED_FIT_PARAMETERS,
     Calibration,
     Design,
     DriveLoop,
@@ -160,7 +167,8 @@ DESIGN_SCHEMA = s.Table({
     "tx": s.Table(_winding_fields({"length": s.Quantity("length"),
                                    "width": s.Quantity("length")}, "stacked", "galinstan")),
     "rx": s.Table(_winding_fields({"outer": s.Quantity("length")}, "planar", "copper")),
-    "layout": s.Table({"distance": s.Quantity("length", required=False),
+    "layout": s.Table({"tx_rx_distance": s.Quantity("length", required=False),
+                       "distance": s.Quantity("length", required=False),  # deprecated
                        "gap": s.Quantity("length", required=False),
                        "placement": s.Choice(PLACEMENTS, default="top"),
                        "side": s.Choice(SIDES, default="convex"),
@@ -235,7 +243,8 @@ DESIGN_SCHEMA = s.Table({
                         "ports": s.List(s.Text(), required=False),
                         # removed groups pass here so that FitRequest names their successor
                         "parameters": s.List(s.Choice(FIT_PARAMETERS
-                                                      + tuple(REMOVED_FIT_PARAMETERS)),
+                                                      + tuple(REMOVED_FIT_PARAMETERS)
+                                                      + tuple(RENAMED_FIT_PARAMETERS)),
                                              default=list(FitRequest.parameters)),
                         "capacitors": s.Boolean(default=True),
                         "band": s.List(s.Quantity("frequency"), length=2, required=False),
@@ -313,18 +322,21 @@ def _build(v: dict, lines: KeyLines, path: str, sha256: str) -> Design:
     tx = winding("tx", "length", "width")
     rx = winding("rx", "outer", "outer")
     layout = v["layout"]
-    if (layout["distance"] is None) == (layout["gap"] is None):
-        raise s.SchemaError("`layout` must have exactly one of `distance` (centreline to "
-                            "centreline) and `gap` (conductor surface to surface); got "
-                            f"{'both' if layout['distance'] is not None else 'neither'}.",
+    if layout["distance"] is not None:
+        _deprecated_key(("layout", "distance"), "layout.tx_rx_distance", lines, path)
+    given = [k for k in ("tx_rx_distance", "distance", "gap") if layout[k] is not None]
+    if len(given) != 1:
+        raise s.SchemaError("`layout` must have exactly one of `tx_rx_distance` (centreline "
+                            "to centreline) and `gap` (conductor surface to surface); got "
+                            f"{'neither' if not given else ' and '.join(given)}.",
                             ("layout",))
-    distance = layout["distance"]
-    if distance is None:
+    distance = layout[given[0]]
+    if given[0] == "gap":
         distance = layout["gap"] + tx.wire_radius + rx.wire_radius
     units = tuple(JointUnit(name=u["name"], position=u["position"]) for u in v["units"])
     d = v["design"]
     # Design's own checks name its fields; these are the keys they came from.
-    keys = {"tx_rx_distance": ("layout", "gap" if layout["distance"] is None else "distance"),
+    keys = {"tx_rx_distance": ("layout", given[0]),
             "frequency": ("design", "frequency"), "body_length": ("body", "length"),
             "body_width": ("body", "width")}
     for i, unit in enumerate(units):
@@ -346,8 +358,14 @@ def _build(v: dict, lines: KeyLines, path: str, sha256: str) -> Design:
     if cal.get("fit") is not None:
         req = cal["fit"]
         measurement = req["measurement"] and _relative(req["measurement"], path)
+        groups = list(req["parameters"])
+        for i, group in enumerate(groups):
+            if group in RENAMED_FIT_PARAMETERS:
+                _deprecated_key(("calibration", "fit", "parameters", i),
+                                RENAMED_FIT_PARAMETERS[group], lines, path, group)
+                groups[i] = RENAMED_FIT_PARAMETERS[group]
         fit = _located(lambda: FitRequest(measurement=measurement, ports=req["ports"] or (),
-                                          parameters=req["parameters"],
+                                          parameters=tuple(groups),
                                           capacitors=req["capacitors"],
                                           band=req["band"] and tuple(req["band"]),
                                           metal=req["metal"]), ("calibration", "fit"))
@@ -460,6 +478,16 @@ def _metal(m: dict, extra: dict) -> Metal:
 
 
 _NAMED = re.compile(r"^`([A-Za-z_.]+)`( of unit '[^']*')?")
+
+
+def _deprecated_key(key: tuple, new: str, lines: KeyLines, path: str,
+                    value: str | None = None) -> None:
+    """Warn that the design file's ``key`` (or its ``value``) is deprecated, at its line."""
+    line = lines.line(key)
+    where = path if line is None else f"{path}:{line}"
+    old = f"`{s.dotted(key)}`" if value is None else f"`{s.dotted(key)}` {value!r}"
+    warnings.warn(f"{where}: {old} is deprecated; use `{new}`",
+                  DeprecationWarning, stacklevel=6)  # the caller of parse/read_design
 
 
 def _located(build, table: tuple, keys: dict | None = None):

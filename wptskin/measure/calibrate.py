@@ -18,7 +18,7 @@ written into the design:
 
 - ``tx.pitch``, ``rx.pitch``: the turn-to-turn spacing of the TX and of the RX [m],
   within bounds that keep the turns apart (:func:`~wptskin.measure.geometry_fit.pitch_bounds`);
-- ``layout.distance`` (older name ``distance_offset``): the RX coils shifted away from
+- ``layout.tx_rx_distance`` (older name ``distance_offset``): the RX coils shifted away from
   the TX along their axis [m] (fitted as the shift, "distance offset");
 - ``layout.lateral_offset``: the RX coils moved across the body, 0 to half the TX's
   width [m] (M is even in it: its sign is not fitted).
@@ -225,7 +225,7 @@ class _Model:
             elif group == "coupling_scale":
                 base = design.calibration.get("rx", Calibration()).coupling_scale
                 add("k scale", base, base / 20, base * 20, 0.1)
-            elif group in ("distance_offset", "layout.distance"):
+            elif group in ("distance_offset", "layout.tx_rx_distance"):
                 reach = design.tx_rx_distance - design.tx.wire_radius - design.rx.wire_radius
                 add("distance offset", 0.0, -0.95 * reach, 0.05, 1e-3)
             elif group == "capacitance":
@@ -297,7 +297,8 @@ class _Model:
         design = dataclasses.replace(design, **changes)
         geometry = {k: v for k, v in values.items() if k in _REBUILT}
         if distance and "distance offset" in values:
-            geometry["layout.distance"] = design.tx_rx_distance + values["distance offset"]
+            geometry["layout.tx_rx_distance"] = (design.tx_rx_distance
+                                                 + values["distance offset"])
         return with_geometry(design, geometry, self.source) if geometry else design
 
     def link_for(self, theta) -> Link:

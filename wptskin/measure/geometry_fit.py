@@ -8,7 +8,8 @@ further apart give it. This module fits such keys (``tx.pitch``, ``rx.pitch``) t
 measured ``inductance`` of a design's :class:`~wptskin.design.Calibration`
 (:func:`fit_targets`) and applies fitted keys to a design (:func:`with_geometry`); the
 least-squares fit of :func:`wptskin.measure.calibrate.fit_calibration` frees the same keys, and
-``layout.distance`` and ``layout.lateral_offset``, against a measured impedance matrix.
+``layout.tx_rx_distance`` and ``layout.lateral_offset``, against a measured impedance
+matrix.
 The fitted design is an ordinary design with that geometry, so that bending, metal and
 unit movement act on it as on any other.
 
@@ -39,8 +40,15 @@ from dataclasses import dataclass
 from scipy.optimize import brentq
 
 from wptskin._display import Display
-from wptskin.design import TARGET_PARAMETERS, Calibration, Design, Winding, check_fit_parameters
-from wptskin.errors import InputError
+from wptskin.design import (
+    RENAMED_FIT_PARAMETERS,
+    TARGET_PARAMETERS,
+    Calibration,
+    Design,
+    Winding,
+    check_fit_parameters,
+)
+from wptskin.errors import InputError, warn_renamed
 from wptskin.link import coil_inductance
 from wptskin.units import format_quantity
 
@@ -89,8 +97,9 @@ def with_geometry(design: Design, values: dict, source: str | None = None) -> De
     design : Design
         The design.
     values : dict of str to float
-        Fitted values [m] of ``"tx.pitch"``, ``"rx.pitch"``, ``"layout.distance"`` (the
-        TX-RX distance) and ``"layout.lateral_offset"``.
+        Fitted values [m] of ``"tx.pitch"``, ``"rx.pitch"``, ``"layout.tx_rx_distance"``
+        (the TX-RX distance; ``"layout.distance"``, its old name, with a
+        DeprecationWarning) and ``"layout.lateral_offset"``.
     source : str, optional
         Where they come from, for the calibration notes.
 
@@ -105,6 +114,10 @@ def with_geometry(design: Design, values: dict, source: str | None = None) -> De
     """
     changes, calibration = {}, dict(design.calibration)
     for key, value in values.items():
+        if key in RENAMED_FIT_PARAMETERS:
+            warn_renamed(f"with_geometry(values={{{key!r}: ...}})",
+                         repr(RENAMED_FIT_PARAMETERS[key]))
+            key = RENAMED_FIT_PARAMETERS[key]
         value = float(value)
         if key == "tx.pitch":
             old = design.tx.pitch
@@ -117,7 +130,7 @@ def with_geometry(design: Design, values: dict, source: str | None = None) -> De
         elif key == "rx.pitch":
             old = design.rx.pitch
             changes["rx"] = dataclasses.replace(design.rx, pitch=value)
-        elif key == "layout.distance":
+        elif key == "layout.tx_rx_distance":
             old = design.tx_rx_distance
             changes["tx_rx_distance"] = value
         elif key == "layout.lateral_offset":
@@ -125,7 +138,8 @@ def with_geometry(design: Design, values: dict, source: str | None = None) -> De
             changes["lateral_offset"] = value
         else:
             raise InputError(f"`values` must have keys among 'tx.pitch', 'rx.pitch', "
-                             f"'layout.distance', 'layout.lateral_offset'; got {key!r}.")
+                             f"'layout.tx_rx_distance', 'layout.lateral_offset'; got "
+                             f"{key!r}.")
         side = "tx" if key == "tx.pitch" else "rx"
         cal = calibration.get(side, Calibration())
         earlier = {k: before for k, _, before in cal.geometry}
