@@ -65,11 +65,12 @@ class Tags(HTMLParser):
 
 
 def evil_document():
-    table = TableItem(EVIL, ["quantity", EVIL], [["row " + EVIL, EVIL + " ohm"]], EVIL)
-    return Document(EVIL, "subtitle " + EVIL, [
-        Section(EVIL, [FigureItem(EVIL, small_figure(), "caption " + EVIL), table,
-                       TextItem(EVIL + "\n\nsecond " + EVIL), PreItem(EVIL)]),
-    ], {EVIL: EVIL, "design": "name " + EVIL})
+    table = TableItem(EVIL, columns=["quantity", EVIL], rows=[["row " + EVIL, EVIL + " ohm"]],
+                      caption=EVIL)
+    return Document(EVIL, subtitle="subtitle " + EVIL, sections=[
+        Section(EVIL, items=[FigureItem(EVIL, figure=small_figure(), caption="caption " + EVIL),
+                             table, TextItem(EVIL + "\n\nsecond " + EVIL), PreItem(EVIL)]),
+    ], provenance={EVIL: EVIL, "design": "name " + EVIL})
 
 
 # --- HTML --------------------------------------------------------------------------------
@@ -120,7 +121,8 @@ def test_page_is_self_contained():
 
 def test_toc_links_to_unique_section_ids():
     titles = ["Link", "Link", "Link 2", "<b>", "Coupling k & Q", "Link"]
-    doc = Document("t", "", [Section(t, [TextItem("x")]) for t in titles], {})
+    doc = Document("t", subtitle="", sections=[Section(t, items=[TextItem("x")]) for t in titles],
+                   provenance={})
     parsed = Tags(render_html(doc))
     ids = [a["id"] for a in parsed.named("section")]
     assert len(ids) == len(set(ids)) == len(titles)
@@ -131,8 +133,9 @@ def test_toc_links_to_unique_section_ids():
 
 
 def test_text_paragraphs_and_preformatted_text():
-    doc = Document("t", "", [Section("s", [TextItem("one\ntwo\n\n  three  \n\n\n"),
-                                           PreItem("a  <b>\n    c")])], {})
+    doc = Document("t", subtitle="", sections=[
+        Section("s", items=[TextItem("one\ntwo\n\n  three  \n\n\n"), PreItem("a  <b>\n    c")])],
+        provenance={})
     html = render_html(doc)
     assert "<p>one two</p>" in html and "<p>three</p>" in html
     assert "<pre>a  &lt;b&gt;\n    c</pre>" in html
@@ -148,15 +151,17 @@ def test_table_item_formats_cells_as_to_text():
         assert re.split(r"\s{2,}", lines[row[0]].strip()) == row
     assert item.caption.splitlines()[0] == "The coils."
     assert "frequency: 6.78 MHz" in item.caption.splitlines()
-    html = render_html(Document("t", "", [Section("s", [item])], {}))
+    html = render_html(Document("t", subtitle="", sections=[Section("s", items=[item])],
+                                provenance={}))
     assert "<td>216.6 mΩ</td>" in html
 
 
 def test_bad_items_are_rejected():
     with pytest.raises(InputError, match=r"`rows\[0\]` must have one cell per column"):
-        TableItem("t", ["a", "b"], [["1"]])
+        TableItem("t", columns=["a", "b"], rows=[["1"]])
     with pytest.raises(InputError, match="`items` must hold"):
-        render_html(Document("t", "", [Section("s", ["not an item"])], {}))
+        render_html(Document("t", subtitle="", sections=[Section("s", items=["not an item"])],
+                             provenance={}))
 
 
 # --- PDF ---------------------------------------------------------------------------------
@@ -169,7 +174,7 @@ def test_long_lines_are_wrapped_and_wide_tables_split_into_blocks():
     assert _wrap("x" * 250) == ["x" * 100, "  " + "x" * 98, "  " + "x" * 52]
     columns = ["quantity", *(f"column {i}" for i in range(30))]
     rows = [[f"row {r}", *(f"{r * i:.3g} uH" for i in range(30))] for r in range(5)]
-    lines = _table_lines(TableItem("wide", columns, rows))
+    lines = _table_lines(TableItem("wide", columns=columns, rows=rows))
     assert max(len(line) for line in lines) <= 100
     headers = [line for line in lines if line.startswith("quantity")]
     assert len(headers) >= 3  # the columns come in blocks, each starting with the labels
@@ -179,10 +184,11 @@ def test_long_lines_are_wrapped_and_wide_tables_split_into_blocks():
 def test_pdf_has_title_page_figure_pages_and_long_tables_over_pages(tmp_path):
     rows = [[f"row {i} $", f"{i} mm"] for i in range(300)]
     figs = [small_figure(), small_figure("second")]
-    doc = Document("T & <x>", "costs $x^{$ \\ _", [
-        Section("Figures", [FigureItem("a $", figs[0], "cap $x^{$"), FigureItem("b", figs[1])]),
-        Section("Table", [TableItem("long", ["quantity", "value"], rows)]),
-    ], {"wptskin": "1.0"})
+    doc = Document("T & <x>", subtitle="costs $x^{$ \\ _", sections=[
+        Section("Figures", items=[FigureItem("a $", figure=figs[0], caption="cap $x^{$"),
+                                  FigureItem("b", figure=figs[1])]),
+        Section("Table", items=[TableItem("long", columns=["quantity", "value"], rows=rows)]),
+    ], provenance={"wptskin": "1.0"})
     path = write_pdf(doc, tmp_path / "r.pdf")
     data = path.read_bytes()
     assert data.startswith(b"%PDF")
@@ -200,8 +206,9 @@ def test_pdf_pages_are_a4_and_a_wide_figure_is_scaled_whole(tmp_path):
     ax.set_xlim(0, 1)
     ax.axis("off")
     wide.patch.set_visible(False)  # the line is the figure's only path drawn with "l"
-    doc = Document("t", "", [Section("s", [FigureItem("wide", wide), FigureItem(
-        "small", small_figure()), FigureItem("tall", Figure(figsize=(4, 20)))])], {})
+    doc = Document("t", subtitle="", sections=[Section("s", items=[
+        FigureItem("wide", figure=wide), FigureItem("small", figure=small_figure()),
+        FigureItem("tall", figure=Figure(figsize=(4, 20)))])], provenance={})
     with matplotlib.rc_context({"pdf.compression": 0}):
         path = write_pdf(doc, tmp_path / "r.pdf")
     data = path.read_bytes().decode("latin-1")
@@ -238,9 +245,11 @@ def test_write_report_writes_html_and_pdf(tmp_path):
 def test_output_names_must_stay_in_the_folder(tmp_path, name):
     with pytest.raises(InputError, match=r"^`html_name` must be a plain file name inside "
                                          r"the output folder; got .*\.$"):
-        write_report(Document("t", "", [], {}), tmp_path / "out", html_name=name)
+        write_report(Document("t", subtitle="", sections=[], provenance={}), tmp_path / "out",
+                     html_name=name)
     with pytest.raises(InputError, match="`pdf_name` must be"):
-        write_report(Document("t", "", [], {}), tmp_path / "out", pdf_name=name)
+        write_report(Document("t", subtitle="", sections=[], provenance={}), tmp_path / "out",
+                     pdf_name=name)
     assert not (tmp_path / "out").exists() and not (tmp_path / "x.html").exists()
 
 
@@ -252,13 +261,15 @@ def test_a_link_out_of_the_folder_is_refused(tmp_path):
         safe_output_path(out, "index.html")
     assert safe_output_path(out, "report.pdf") == out / "report.pdf"
     with pytest.raises(InputError, match="`pdf_name` must differ"):
-        write_report(Document("t", "", [], {}), out, html_name="a", pdf_name="a")
+        write_report(Document("t", subtitle="", sections=[], provenance={}), out, html_name="a",
+                     pdf_name="a")
 
 
 @pytest.mark.parametrize("error", [RuntimeError, KeyboardInterrupt])
 def test_a_failure_leaves_the_old_report_and_no_temporary_files(tmp_path, monkeypatch, error):
     out = tmp_path / "out"
-    write_report(Document("old", "", [Section("s", [TextItem("old")])], {}), out)
+    write_report(Document("old", subtitle="", sections=[Section("s", items=[TextItem("old")])],
+                          provenance={}), out)
     before = {p.name: p.read_bytes() for p in out.iterdir()}
     fig = small_figure()
     draw = fig.draw
@@ -269,7 +280,8 @@ def test_a_failure_leaves_the_old_report_and_no_temporary_files(tmp_path, monkey
         return draw(renderer)
 
     monkeypatch.setattr(fig, "draw", failing_for_pdf)
-    doc = Document("new", "", [Section("s", [FigureItem("f", fig)])], {})
+    doc = Document("new", subtitle="",
+                   sections=[Section("s", items=[FigureItem("f", figure=fig)])], provenance={})
     with pytest.raises(error, match="disk full"):
         write_report(doc, out)
     assert {p.name: p.read_bytes() for p in out.iterdir()} == before
@@ -282,8 +294,9 @@ def test_a_figure_that_cannot_be_drawn_writes_nothing(tmp_path, monkeypatch):
     fig = small_figure()
     monkeypatch.setattr(fig, "savefig", failing)
     with pytest.raises(OSError, match="no renderer"):
-        write_report(Document("t", "", [Section("s", [FigureItem("f", fig)])], {}),
-                     tmp_path / "out")
+        write_report(Document("t", subtitle="",
+                              sections=[Section("s", items=[FigureItem("f", figure=fig)])],
+                              provenance={}), tmp_path / "out")
     assert not (tmp_path / "out").exists()
 
 
@@ -321,10 +334,11 @@ def chromium_screenshot(page: Path, tmp_path: Path):
 @needs_chromium
 def test_chromium_renders_the_report_without_console_messages(tmp_path):
     table = coil_table(read_design(KANADA))
-    doc = Document("kanada2025 <&>", "headless check", [
-        Section("Geometry", [FigureItem("curve", small_figure(), "a caption")]),
-        Section("Coils", [table_item(table), PreItem(table.to_text())]),
-    ], {"wptskin": "test"})
+    doc = Document("kanada2025 <&>", subtitle="headless check", sections=[
+        Section("Geometry", items=[FigureItem("curve", figure=small_figure(),
+                                              caption="a caption")]),
+        Section("Coils", items=[table_item(table), PreItem(table.to_text())]),
+    ], provenance={"wptskin": "test"})
     (page,) = write_report(doc, tmp_path / "out", pdf=False)
     code, console, shot = chromium_screenshot(page, tmp_path)
     assert code == 0
@@ -352,12 +366,15 @@ def test_chromium_console_check_sees_errors(tmp_path):
 
 def text_document():
     table = coil_table(read_design(KANADA))
-    return Document("Text & <pages>", "drawn straight through the PDF renderer $x$", [
-        Section("Prose", [TextItem("A paragraph long enough to be wrapped over several "
-                                   "lines of the page, with a dollar $ sign. " * 6),
-                          TextItem("Another, after a blank line.")]),
-        Section("Tables", [table_item(table, "The coils."), PreItem(table.to_text())]),
-    ], {"wptskin": "test", "design file": "kanada2025.toml"})
+    sections = [
+        Section("Prose", items=[TextItem("A paragraph long enough to be wrapped over several "
+                                         "lines of the page, with a dollar $ sign. " * 6),
+                                TextItem("Another, after a blank line.")]),
+        Section("Tables", items=[table_item(table, "The coils."), PreItem(table.to_text())]),
+    ]
+    return Document("Text & <pages>", subtitle="drawn straight through the PDF renderer $x$",
+                    sections=sections,
+                    provenance={"wptskin": "test", "design file": "kanada2025.toml"})
 
 
 def test_pdf_text_lines_are_drawn_as_text_artists_draw_them(monkeypatch):

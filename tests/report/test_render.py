@@ -272,11 +272,11 @@ def test_bad_worker_counts_are_refused(monkeypatch, value):
 # --- the report's files ----------------------------------------------------------------------
 
 def report(figures):
-    return Document("Render test", "worker", [
-        Section("Figures", [FigureItem(f"figure {i}", fig, "a caption")
-                            for i, fig in enumerate(figures)]),
-        Section("Text", [TextItem("Some text between the figures.")]),
-    ], {"wptskin": "test"})
+    return Document("Render test", subtitle="worker", sections=[
+        Section("Figures", items=[FigureItem(f"figure {i}", figure=fig, caption="a caption")
+                                  for i, fig in enumerate(figures)]),
+        Section("Text", items=[TextItem("Some text between the figures.")]),
+    ], provenance={"wptskin": "test"})
 
 
 def files(folder):

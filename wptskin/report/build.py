@@ -77,7 +77,7 @@ def _assumptions(memo: SharedResults, calibration=()) -> Section:
             text = handle.read()
     notes = list(calibration) + list(memo.link.calibration_notes)
     found = assumptions(text)
-    return Section("Assumptions and calibration", [
+    return Section("Assumptions and calibration", items=[
         TextItem("\n\n".join(found) or "The design file marks no assumptions."),
         TextItem("\n\n".join(notes) if notes else "No calibration.")])
 
@@ -105,7 +105,7 @@ def section_names(sections=None, skip=()) -> list[str]:
     return [name for name in SECTIONS if name in wanted]
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class SectionOutcome:
     """How one section of a report went.
 
@@ -132,9 +132,9 @@ def _run_section(memo: SharedResults, name: str) -> tuple[Section, SectionOutcom
     """Build one section; a failure becomes a one-sentence section instead of an error."""
     title = SECTION_TITLES[name]
     if not memo.design.study(name).enabled:
-        return (Section(title, [TextItem(f"Not run: the design file switches this study "
+        return (Section(title, items=[TextItem(f"Not run: the design file switches this study "
                                          f"off ([studies.{name}] enabled = false).")]),
-                SectionOutcome(name, "disabled"))
+                SectionOutcome(name=name, status="disabled"))
     start = time.perf_counter()
     try:
         part = SECTIONS[name](memo)
@@ -142,9 +142,10 @@ def _run_section(memo: SharedResults, name: str) -> tuple[Section, SectionOutcom
         logger.debug("report section %r failed", name, exc_info=True)
         reason = str(err) if isinstance(err, WptskinError) else f"{type(err).__name__}: {err}"
         message = f"This section could not be computed for this design: {reason}"
-        return (Section(title, [TextItem(message)]),
-                SectionOutcome(name, "failed", time.perf_counter() - start, reason))
-    return part, SectionOutcome(name, "ok", time.perf_counter() - start)
+        return (Section(title, items=[TextItem(message)]),
+                SectionOutcome(name=name, status="failed", seconds=time.perf_counter() - start,
+                               message=reason))
+    return part, SectionOutcome(name=name, status="ok", seconds=time.perf_counter() - start)
 
 
 def section(design: Design, name: str) -> Section:
@@ -226,8 +227,8 @@ def _build(design: Design, progress: bool, calibration, names, workers, renderer
                   "design sha256": str(design.sha256),
                   "written": datetime.datetime.now(datetime.UTC).strftime(
                       "%Y-%m-%d %H:%M UTC")}
-    return (Document(f"wptskin design report: {design.name}", design.description or "",
-                     sections, provenance), [outcome for _, outcome in built])
+    return (Document(f"wptskin design report: {design.name}", subtitle=design.description or "",
+                     sections=sections, provenance=provenance), [outcome for _, outcome in built])
 
 
 def write_design_report(design: Design, directory, pdf: bool = True, progress: bool = True,

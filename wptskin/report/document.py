@@ -9,8 +9,9 @@ hands it to :func:`~wptskin.report.output.write_report`, which writes it as one 
 
 Examples
 --------
->>> doc = Document("Kanada & co", "straight body",
-...                [Section("Notes", [TextItem("k < 0.1")])], {"version": "1.0"})
+>>> doc = Document("Kanada & co", subtitle="straight body",
+...                sections=[Section("Notes", items=[TextItem("k < 0.1")])],
+...                provenance={"version": "1.0"})
 >>> [s.title for s in doc.sections], doc.sections[0].items[0].paragraphs
 (['Notes'], ['k < 0.1'])
 """
@@ -18,7 +19,7 @@ Examples
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass, field
+from dataclasses import KW_ONLY, dataclass, field
 
 from matplotlib.figure import Figure
 
@@ -34,6 +35,7 @@ class FigureItem:
     """A matplotlib figure with a title (its ``alt`` text in HTML) and a caption."""
 
     title: str
+    _: KW_ONLY
     figure: Figure
     caption: str = ""
 
@@ -55,6 +57,7 @@ class TableItem:
     """
 
     title: str
+    _: KW_ONLY
     columns: list[str]
     rows: list[list[str]]
     caption: str = ""
@@ -71,6 +74,7 @@ class TextItem:
     """A paragraph of plain text; blank lines separate paragraphs."""
 
     text: str
+    _: KW_ONLY
 
     @property
     def paragraphs(self) -> list[str]:
@@ -84,6 +88,7 @@ class PreItem:
     """Preformatted text (a CLI-style table, a listing), shown in a monospace font as is."""
 
     text: str
+    _: KW_ONLY
 
 
 @dataclass(frozen=True)
@@ -91,6 +96,7 @@ class Section:
     """A titled group of items, one entry in the table of contents."""
 
     title: str
+    _: KW_ONLY
     items: list = field(default_factory=list)
 
 
@@ -112,6 +118,7 @@ class Document:
     """
 
     title: str
+    _: KW_ONLY
     subtitle: str
     sections: list[Section]
     provenance: dict[str, str] = field(default_factory=dict)
@@ -139,4 +146,4 @@ def table_item(table: Table, caption: str = "") -> TableItem:
             for row in table.rows]
     notes = [f"{n.label}: {format_cell(n.values[0], n.unit)}" for n in table.notes]
     text = "\n".join(part for part in (caption, *notes) if part)
-    return TableItem(table.title, ["quantity", *table.columns], rows, text)
+    return TableItem(table.title, columns=["quantity", *table.columns], rows=rows, caption=text)

@@ -7,8 +7,9 @@ so every string from the caller is shown as text, never interpreted as markup.
 Examples
 --------
 >>> from wptskin.report.document import Document, Section, TextItem
->>> doc = Document("Kanada & co", "straight body",
-...                [Section("Notes", [TextItem("k < 0.1")])], {"version": "1.0"})
+>>> doc = Document("Kanada & co", subtitle="straight body",
+...                sections=[Section("Notes", items=[TextItem("k < 0.1")])],
+...                provenance={"version": "1.0"})
 >>> html = render_html(doc)
 >>> "Kanada &amp; co" in html and "k &lt; 0.1" in html
 True

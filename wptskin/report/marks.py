@@ -8,7 +8,7 @@ so that a design without a reference draws none.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import KW_ONLY, dataclass
 
 __all__ = ["Mark"]
 
@@ -32,4 +32,5 @@ class Mark:
 
     y: float
     label: str
+    _: KW_ONLY
     x: float | str | None = None

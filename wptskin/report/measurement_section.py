@@ -54,9 +54,9 @@ def measurement_section(design: Design, link) -> Section:
                      f"{100 * value:.2f} +- {100 * error:.2f} %, model "
                      f"{100 * eta['model']:.2f} %")
         text += "".join(f"\n  note: {n}" for n in notes)
-        items += [FigureItem(f"{name}{label}", overlay_figure(
+        items += [FigureItem(f"{name}{label}", figure=overlay_figure(
             m.frequency, m.network.z, {"model": model}, f"{name}{label}",
-            design.frequency), f"Measurement as dots, the {what} as lines."),
+            design.frequency), caption=f"Measurement as dots, the {what} as lines."),
             PreItem(text)]
-    return Section("Measurements against the model", items or [TextItem(
+    return Section("Measurements against the model", items=items or [TextItem(
         "The design file lists no measurement files ([measurements] files = [...]).")])

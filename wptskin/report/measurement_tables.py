@@ -145,22 +145,24 @@ def experiment_table(group: str, rows) -> Table:
                              (None, "untagged")):
             sel = [r for r in rows if r["joint_units"] is state]
             if sel:
-                out.append(Row(label, "percent", tuple(
+                out.append(Row(label, unit="percent", values=tuple(
                     _mean([r for r in sel if r["distance"] == d]) for d in distances)))
-        return Table(title, tuple(f"{100 * d:g} cm" for d in distances), tuple(out))
+        return Table(title, columns=tuple(f"{100 * d:g} cm" for d in distances), rows=tuple(out))
     if group == "bending":
         radii = sorted({r["bend_radius"] for r in rows if r["posture"] in ("C", "S")})
-        out = tuple(Row(f"{shape} shape", "percent", tuple(
+        out = tuple(Row(f"{shape} shape", unit="percent", values=tuple(
             _mean([r for r in rows if r["posture"] == shape and r["bend_radius"] == radius])
             for radius in radii)) for shape in ("C", "S")
             if any(r["posture"] == shape for r in rows))
         straight = [r for r in rows if r["posture"] in (None, "straight")]
-        notes = (Row("straight", "percent", (_mean(straight),)),) if straight else ()
-        return Table(title, tuple(f"r {100 * radius:g} cm" for radius in radii), out, notes)
+        notes = (Row("straight", unit="percent", values=(_mean(straight),)),) if straight else ()
+        return Table(title, columns=tuple(f"r {100 * radius:g} cm" for radius in radii),
+                     rows=out, notes=notes)
     names = [n for n in dict.fromkeys(["none", *(r["object"] for r in rows)])
              if any(r["object"] == n for r in rows)]
     values = tuple(_mean([r for r in rows if r["object"] == n]) for n in names)
-    out = [Row("max efficiency", "percent", values)]
+    out = [Row("max efficiency", unit="percent", values=values)]
     if names and names[0] == "none":
-        out.append(Row("change from none", POINTS, tuple(v - values[0] for v in values)))
-    return Table(title, tuple(names), tuple(out))
+        out.append(Row("change from none", unit=POINTS,
+                       values=tuple(v - values[0] for v in values)))
+    return Table(title, columns=tuple(names), rows=tuple(out))

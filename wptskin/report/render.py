@@ -89,7 +89,7 @@ def png(figure: Figure, dpi: float = HTML_DPI) -> bytes:
 
 # --- layouts -----------------------------------------------------------------------------
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class PdfLayout:
     """The placement constrained layout gives a figure's parts, to draw it without it.
 
@@ -157,7 +157,7 @@ def pdf_layout(figure: Figure) -> PdfLayout | None:
     texts = tuple(None if (text := getattr(figure, name)) is None
                   else (tuple(text.get_position()), text.get_verticalalignment())
                   for name in _SUPER_TEXTS)
-    return PdfLayout(axes, texts)
+    return PdfLayout(axes=axes, texts=texts)
 
 
 def _points(bbox) -> tuple:
@@ -231,7 +231,7 @@ def draw_pdf(file: PdfFile, figure: Figure, layout: PdfLayout | None = None,
 
 # --- the worker --------------------------------------------------------------------------
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class Rendering:
     """What rendering a figure gives.
 
@@ -261,7 +261,7 @@ def _render_pickled(data: bytes, dpi: float, layout: bool) -> tuple[Rendering, l
         figure = pickle.loads(data)
         image = png(figure, dpi)
         placed = pdf_layout(figure) if layout else None
-    return Rendering(image, placed), [(w.category, str(w.message)) for w in caught]
+    return Rendering(png=image, layout=placed), [(w.category, str(w.message)) for w in caught]
 
 
 def render_workers(workers: int | None = None) -> int:
@@ -327,7 +327,7 @@ class PendingRendering:
 
     def _render_here(self) -> None:
         try:
-            self._result = Rendering(png(self._figure, self._dpi))
+            self._result = Rendering(png=png(self._figure, self._dpi))
         except Exception as err:  # noqa: BLE001 - raised by result(), where it is wanted
             self._error = err
 

@@ -77,21 +77,23 @@ def _summary(memo: SharedResults) -> Section:
         rows.append([f"worst efficiency across {low / 1e6:.6g}-{high / 1e6:.6g} MHz "
                      "(capacitors and loads fixed)", _pct(band.worst)])
     items = [TextItem(design.description or design.name), TextItem(_design_words(design)),
-             TableItem("Headline numbers (model)", ["measure", "value"], rows)]
+             TableItem("Headline numbers (model)", columns=["measure", "value"], rows=rows)]
     reference = design.reference
     if reference is not None and reference.efficiency is not None:
         distance = reference.efficiency_distance or design.tx_rx_distance
         model = memo.get("reference efficiency", lambda: _vna_efficiency(design, distance))
         how = f" ({reference.measure})" if reference.measure else ""
         items.append(TableItem(
-            f"Against the reference: {reference.source}", ["quantity", "reference", "model"],
-            [[f"maximum efficiency at {format_quantity(distance, 'cm', 3)}{how}",
-              _pct(reference.efficiency), _pct(model)],
-             ["difference (model - reference)", "", _pts(model - reference.efficiency)]],
-            f"The model's value is the same measure: the two-port {_drive_words(design)} to "
-            f"{design.units[0].name}'s RX at the reference's distance."))
+            f"Against the reference: {reference.source}",
+            columns=["quantity", "reference", "model"],
+            rows=[[f"maximum efficiency at {format_quantity(distance, 'cm', 3)}{how}",
+                   _pct(reference.efficiency), _pct(model)],
+                  ["difference (model - reference)", "", _pts(model - reference.efficiency)]],
+            caption=f"The model's value is the same measure: the two-port "
+            f"{_drive_words(design)} to {design.units[0].name}'s RX at the reference's "
+            "distance."))
     items.append(table_item(coil_table(design)))
-    return Section("Summary", items)
+    return Section("Summary", items=items)
 
 
 def _pct(x: float) -> str:
@@ -127,11 +129,12 @@ def _experiment_section(memo: SharedResults, title: str, group: str, marks, capt
     rows = memo.get(group, lambda: studies.experiment_rows(memo.design, group))
     members = experiment_groups(rows).get(group)
     if not members:
-        return Section(title, [TextItem(f"Nothing to show: the {group} study needs two or "
-                                        "more cases (distances, or objects besides "
-                                        "none).")])
-    return Section(title, [
-        FigureItem(title, experiment_figure(group, members, marks=marks), caption),
+        return Section(title, items=[TextItem(f"Nothing to show: the {group} study needs "
+                                              "two or more cases (distances, or objects "
+                                              "besides none).")])
+    return Section(title, items=[
+        FigureItem(title, figure=experiment_figure(group, members, marks=marks),
+                   caption=caption),
         table_item(experiment_table(group, members))])
 
 
@@ -142,7 +145,7 @@ def _distance(memo: SharedResults) -> Section:
         distance = reference.efficiency_distance or design.tx_rx_distance
         marks.append(Mark(reference.efficiency, _reference_label(
             reference, f"{_pct(reference.efficiency)} at "
-            f"{format_quantity(distance, 'cm', 3)}"), distance))
+            f"{format_quantity(distance, 'cm', 3)}"), x=distance))
     units = any(m.under_units for m in design.metal)
     what = ("against the TX-RX distance, without and with the metal under the joint "
             "units" if units else "against the TX-RX distance")
@@ -160,7 +163,7 @@ def _objects(memo: SharedResults) -> Section:
         none = next((r["efficiency"] for r in rows if r["object"] == "none"), None)
         if none is not None:
             marks = [Mark(none - drop, _reference_label(reference, f"{name}: "
-                                                        f"{_pts(-drop)}"), name)
+                                                        f"{_pts(-drop)}"), x=name)
                      for name, drop in reference.object_drops.items()
                      if any(r["object"] == name for r in rows)]
     return _experiment_section(memo, "Nearby objects", "objects", marks,
@@ -180,12 +183,12 @@ def _geometry(memo: SharedResults) -> Section:
     from wptskin.report.geometry_figure import geometry_figure
 
     design = memo.design
-    return Section("Geometry and field", [
-        FigureItem("Coils", geometry_figure(design), "Top view, side view, RX detail and "
-                   "a true-scale section."),
-        FigureItem("Magnetic field of the TX", field_figure(design),
-                   "|B| for 1 A in the TX: the section through the first RX and the RX "
-                   "plane.")])
+    return Section("Geometry and field", items=[
+        FigureItem("Coils", figure=geometry_figure(design),
+                   caption="Top view, side view, RX detail and a true-scale section."),
+        FigureItem("Magnetic field of the TX", figure=field_figure(design),
+                   caption="|B| for 1 A in the TX: the section through the first RX and "
+                   "the RX plane.")])
 
 
 def _coils(memo: SharedResults) -> Section:
@@ -202,7 +205,7 @@ def _coils(memo: SharedResults) -> Section:
             "lacks."))
     items.append(table_item(link_table(memo.summary, design)))
     title = "Coils and link" + (" against the reference" if len(items) > 1 else "")
-    return Section(title, items)
+    return Section(title, items=items)
 
 
 def _width(memo: SharedResults) -> Section:
@@ -212,14 +215,14 @@ def _width(memo: SharedResults) -> Section:
 
     design = memo.design
     if not studies.width_values(design):
-        return Section("Coil width", [TextItem("No TX width of the study can carry the "
-                                               "TX's turns.")])
+        return Section("Coil width", items=[TextItem("No TX width of the study can carry "
+                                                     "the TX's turns.")])
     study = studies.width(design)  # pair_direct: the paper's measure (FEKO, Fig. 3c)
     source = ("[studies.width]" if design.study("width").values else
               f"0.5-2 x its {format_quantity(design.tx.width, 'cm', 3)}")
     caption = (f"Widths from the design ({source}); the rest of the design as it is. "
                f"Measure {study.measure}: {study.measure.description}.")
-    items = [FigureItem("Efficiency against the TX width", width_figure(
+    items = [FigureItem("Efficiency against the TX width", figure=width_figure(
                  study, f"{design.name}: maximum efficiency against the TX width\n"
                         f"({study.measure}, {study.unit}'s RX)")),
              table_item(width_table(study, design), caption)]
@@ -234,7 +237,7 @@ def _width(memo: SharedResults) -> Section:
             f"{study.measure.name} by up to {100 * gap:.1f} pts: its best width is "
             f"{format_quantity(own.width, 'cm', 3)} against "
             f"{format_quantity(best.width, 'cm', 3)} for {study.measure.name}.")))
-    return Section("Coil width", items)
+    return Section("Coil width", items=items)
 
 
 def _bending(memo: SharedResults) -> Section:
@@ -260,9 +263,10 @@ def _bending(memo: SharedResults) -> Section:
             "the inside of the other half), 'concave' on the inside; the straight body is "
             "the same for both. Dotted: the lowest RX alone, TX driven (pair_direct).")
         title += ", TX on the convex and on the concave side wall"
-    return Section("Bending", [
+    return Section("Bending", items=[
         FigureItem("Efficiency against bending radius",
-                   posture_figures.bending_figure(bend, design, marks=marks), caption),
+                   figure=posture_figures.bending_figure(bend, design, marks=marks),
+                   caption=caption),
         table_item(study_table([r.name for r in bend], [r.result for r in bend], design,
                                title))])
 
@@ -271,8 +275,8 @@ def _fitting(memo: SharedResults) -> Section:
     from wptskin.report import posture_figures
 
     fit = studies.fitting(memo.design)
-    return Section("Serpentine fitting", [
-        FigureItem("Arc-chain fit of the serpenoid", posture_figures.fitting_figure(fit)),
+    return Section("Serpentine fitting", items=[
+        FigureItem("Arc-chain fit of the serpenoid", figure=posture_figures.fitting_figure(fit)),
         PreItem(fit.format_table())])
 
 
@@ -282,8 +286,9 @@ def _gait(memo: SharedResults) -> Section:
 
     design = memo.design
     phases, results = studies.gait(design)
-    return Section("Coupling over a gait", [
-        FigureItem("Serpentine cycle", posture_figures.gait_figure(phases, results, design)),
+    return Section("Coupling over a gait", items=[
+        FigureItem("Serpentine cycle",
+                   figure=posture_figures.gait_figure(phases, results, design)),
         table_item(study_table([f"{np.degrees(p):.0f} deg" for p in phases], results,
                                design, "serpentine gait"))])
 
@@ -295,10 +300,10 @@ def _power(memo: SharedResults) -> Section:
     design = memo.design
     result = studies.power(design)
     if result is None:
-        return Section("Power budget", [TextItem("The design has no [power] table.")])
+        return Section("Power budget", items=[TextItem("The design has no [power] table.")])
     budget, at_reference = result
-    items = [FigureItem("Power budget", waterfall_figure(budget),
-                        "From the DC supply to every joint unit's load."),
+    items = [FigureItem("Power budget", figure=waterfall_figure(budget),
+                        caption="From the DC supply to every joint unit's load."),
              PreItem(budget_text(budget, f"at {budget.supply_voltage:g} V"))]
     reference = design.reference
     if at_reference is not None:
@@ -312,7 +317,7 @@ def _power(memo: SharedResults) -> Section:
             f"({100 * at.efficiency:.1f} %); at the design's {budget.supply_voltage:g} V "
             f"it draws {budget.supply_power:.1f} W: with linear regulators the supply "
             "sets the input power and the surplus becomes heat."))
-    return Section("Power budget", items)
+    return Section("Power budget", items=items)
 
 
 def _optimisation(memo: SharedResults) -> Section:
@@ -325,20 +330,20 @@ def _optimisation(memo: SharedResults) -> Section:
 
     design = memo.design
     if design.optimise is None:
-        return Section("Optimisation", [TextItem("The design file has no [optimise] "
-                                                 "table.")])
+        return Section("Optimisation", items=[TextItem("The design file has no [optimise] "
+                                                       "table.")])
     from wptskin.runtime import cache as _cache
 
     # evaluations kept in the user cache: a later report of this design, or of one that
     # differs only in the optimised parameters, replays them
     folder = _cache.optimiser_folder() if _cache.enabled() else None
     study = design_study(design, workers=memo.workers, cache=folder, progress=False)
-    items = [FigureItem("The search", optimisation_figure(study),
-                        "Every evaluation, the optimum and the design's own point."),
+    items = [FigureItem("The search", figure=optimisation_figure(study),
+                        caption="Every evaluation, the optimum and the design's own point."),
              PreItem(optimisation_text(study))]
     if study.pareto is not None:
-        items.insert(1, FigureItem("Pareto front", pareto_figure(study.pareto)))
-    return Section("Optimisation", items)
+        items.insert(1, FigureItem("Pareto front", figure=pareto_figure(study.pareto)))
+    return Section("Optimisation", items=items)
 
 
 class SharedResults:

@@ -14,7 +14,7 @@ efficiencies is shown in percentage points (unit :data:`POINTS`, ``"pts"``: 0.01
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass
+from dataclasses import KW_ONLY, dataclass
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -51,6 +51,7 @@ class Row:
     """
 
     label: str
+    _: KW_ONLY
     unit: str | None
     values: tuple
 
@@ -69,6 +70,7 @@ class Table:
     """A table of quantities (rows) for several coils (columns), with single-valued notes."""
 
     title: str
+    _: KW_ONLY
     columns: tuple[str, ...]
     rows: tuple[Row, ...]
     notes: tuple[Row, ...] = ()
@@ -128,7 +130,7 @@ def coil_table(design: Design) -> Table:
         heights.append(design.drive_loop.distance)
 
     def row(label, unit, values):
-        return Row(label, unit, tuple(values))
+        return Row(label, unit=unit, values=tuple(values))
 
     rows = (
         row("role", None, [role for role, _ in specs]),
@@ -152,7 +154,7 @@ def coil_table(design: Design) -> Table:
              row("body length", "cm", [design.body_length]),
              row("TX-RX distance", "mm", [design.tx_rx_distance]))
     title = f"{design.name}: {design.description}" if design.description else design.name
-    return Table(title, tuple(c.name for c in coils), rows, notes)
+    return Table(title, columns=tuple(c.name for c in coils), rows=rows, notes=notes)
 
 
 def inductance_table(params: CoilParameters, design: Design) -> Table:
@@ -172,21 +174,24 @@ def inductance_table(params: CoilParameters, design: Design) -> Table:
         each coil the mutual inductance and coupling coefficient to it.
     """
     n = len(params.names)
-    rows = [Row("L", "uH", tuple(np.diag(params.inductance))),
-            Row("R DC", "ohm", tuple(params.dc_resistance)),
-            Row("R skin", "ohm", tuple(params.skin_resistance)),
-            Row("R", "ohm", tuple(params.resistance)),
-            Row("Q", "", tuple(params.quality_factor))]
+    rows = [Row("L", unit="uH", values=tuple(np.diag(params.inductance))),
+            Row("R DC", unit="ohm", values=tuple(params.dc_resistance)),
+            Row("R skin", unit="ohm", values=tuple(params.skin_resistance)),
+            Row("R", unit="ohm", values=tuple(params.resistance)),
+            Row("Q", unit="", values=tuple(params.quality_factor))]
     for j in range(n):
-        rows.append(Row(f"M to {params.names[j]}", "nH", tuple(params.inductance[:, j])))
+        rows.append(Row(f"M to {params.names[j]}", unit="nH",
+                        values=tuple(params.inductance[:, j])))
     for j in range(n):
-        rows.append(Row(f"k to {params.names[j]}", "", tuple(params.coupling[:, j])))
-    notes = (Row("file", None, (design.source or "",)),
-             Row("frequency", "MHz", (params.frequency,)),
-             Row("TX-RX distance", "mm", (design.tx_rx_distance,)),
-             *(Row("calibrated", None, (note,)) for note in params.calibration_notes))
-    return Table(f"{design.name}: inductance and resistance", params.names, tuple(rows),
-                 notes)
+        rows.append(Row(f"k to {params.names[j]}", unit="",
+                        values=tuple(params.coupling[:, j])))
+    notes = (Row("file", unit=None, values=(design.source or "",)),
+             Row("frequency", unit="MHz", values=(params.frequency,)),
+             Row("TX-RX distance", unit="mm", values=(design.tx_rx_distance,)),
+             *(Row("calibrated", unit=None, values=(note,))
+               for note in params.calibration_notes))
+    return Table(f"{design.name}: inductance and resistance", columns=params.names,
+                 rows=tuple(rows), notes=notes)
 
 
 def link_table(summary: LinkSummary, design: Design) -> Table:
@@ -209,58 +214,65 @@ def link_table(summary: LinkSummary, design: Design) -> Table:
     k = p.coupling[0, rx]
     q = p.quality_factor
     pair, joint = _clean(summary.pair_load), _clean(summary.joint_loads)
-    rows = [Row("k to TX", "", tuple(k)),
-            Row("k2Q1Q2", "", tuple(k**2 * q[0] * q[rx])),
-            Row("max efficiency alone (pair_direct)", "percent", tuple(summary.pair_direct)),
-            Row("optimal load R alone", "ohm", tuple(pair.real)),
-            Row("optimal load X alone", "ohm", tuple(pair.imag)),
-            Row("optimal load R joint", "ohm", tuple(joint.real)),
-            Row("optimal load X joint", "ohm", tuple(joint.imag)),
-            Row("power share joint", "percent", tuple(summary.joint_split))]
+    rows = [Row("k to TX", unit="", values=tuple(k)),
+            Row("k2Q1Q2", unit="", values=tuple(k**2 * q[0] * q[rx])),
+            Row("max efficiency alone (pair_direct)", unit="percent",
+                values=tuple(summary.pair_direct)),
+            Row("optimal load R alone", unit="ohm", values=tuple(pair.real)),
+            Row("optimal load X alone", unit="ohm", values=tuple(pair.imag)),
+            Row("optimal load R joint", unit="ohm", values=tuple(joint.real)),
+            Row("optimal load X joint", unit="ohm", values=tuple(joint.imag)),
+            Row("power share joint", unit="percent", values=tuple(summary.joint_split))]
     if summary.pair_loop is not None:
-        rows.insert(3, Row("max efficiency alone via drive loop (pair_loop)", "percent",
-                           tuple(summary.pair_loop)))
+        rows.insert(3, Row("max efficiency alone via drive loop (pair_loop)", unit="percent",
+                           values=tuple(summary.pair_loop)))
     if summary.load_efficiency is not None:
-        rows.append(Row("power share at load", "percent", tuple(summary.load_split)))
+        rows.append(Row("power share at load", unit="percent",
+                        values=tuple(summary.load_split)))
     caps = summary.capacitances
-    notes = [Row("file", None, (design.source or "",)),
-             Row("measures", None, ("alone: pair_direct (one RX, the TX port driven); "
-                                    "via drive loop: pair_loop; joint: joint_direct, "
-                                    "joint_loop",)),
-             Row("frequency", "MHz", (p.frequency,)),
-             Row("max efficiency all RX (joint_direct)", "percent", (summary.joint_direct,))]
+    notes = [Row("file", unit=None, values=(design.source or "",)),
+             Row("measures", unit=None,
+                 values=("alone: pair_direct (one RX, the TX port driven); via drive loop: "
+                         "pair_loop; joint: joint_direct, joint_loop",)),
+             Row("frequency", unit="MHz", values=(p.frequency,)),
+             Row("max efficiency all RX (joint_direct)", unit="percent",
+                 values=(summary.joint_direct,))]
     if summary.joint_loop is not None:
-        notes += [Row("max efficiency all RX via drive loop (joint_loop)", "percent",
-                      (summary.joint_loop,)),
-                  Row("drive loop cost in efficiency points", POINTS,
-                      (summary.joint_direct - summary.joint_loop,))]
+        notes += [Row("max efficiency all RX via drive loop (joint_loop)", unit="percent",
+                      values=(summary.joint_loop,)),
+                  Row("drive loop cost in efficiency points", unit=POINTS,
+                      values=(summary.joint_direct - summary.joint_loop,))]
     if summary.load_efficiency is not None:
-        notes += [Row("load resistance", "ohm", (design.load_resistance,)),
-                  Row("efficiency at load", "percent", (summary.load_efficiency,)),
-                  Row("TX input R at load", "ohm", (summary.input_impedance.real,)),
-                  Row("TX input X at load", "ohm", (summary.input_impedance.imag,))]
+        notes += [Row("load resistance", unit="ohm", values=(design.load_resistance,)),
+                  Row("efficiency at load", unit="percent", values=(summary.load_efficiency,)),
+                  Row("TX input R at load", unit="ohm",
+                      values=(summary.input_impedance.real,)),
+                  Row("TX input X at load", unit="ohm",
+                      values=(summary.input_impedance.imag,))]
     if summary.rounding_cost is not None:
         notes.append(Row(f"{design.tuning.e_series} capacitors cost in efficiency points",
-                         POINTS, (summary.rounding_cost,)))
+                         unit=POINTS, values=(summary.rounding_cost,)))
     band = summary.band
     if band is None:
-        notes.append(Row("band check", None, ("none: the frequency is in no ISM band and "
-                                              "the design names no band",)))
+        notes.append(Row("band check", unit=None,
+                         values=("none: the frequency is in no ISM band and the design names "
+                                 "no band",)))
     else:
         low, high = summary.band_frequency[0], summary.band_frequency[-1]
         notes += [Row(f"band {low / 1e6:.6g}-{high / 1e6:.6g} MHz: worst efficiency",
-                      "percent", (band.worst,)),
-                  Row("at", "MHz", (band.worst_frequency,)),
-                  Row(f"within 1 point of {p.frequency / 1e6:g} MHz across the band", None,
-                      ("yes" if band.passed else "no",))]
+                      unit="percent", values=(band.worst,)),
+                  Row("at", unit="MHz", values=(band.worst_frequency,)),
+                  Row(f"within 1 point of {p.frequency / 1e6:g} MHz across the band",
+                      unit=None, values=("yes" if band.passed else "no",))]
     for kind in ("series", "parallel", "across_coil"):
         for name, c in zip(p.names, caps[kind], strict=True):
             if c > 0:
-                notes.append(Row(f"C {kind.replace('_', ' ')} {name}", "pF", (c,)))
-    notes += [Row("calibrated", None, (note,)) for note in p.calibration_notes]
+                notes.append(Row(f"C {kind.replace('_', ' ')} {name}", unit="pF",
+                                 values=(c,)))
+    notes += [Row("calibrated", unit=None, values=(note,)) for note in p.calibration_notes]
     rx_names = tuple(n for n in p.names if n.startswith("RX "))
-    return Table(f"{design.name}: link at {p.frequency / 1e6:g} MHz", rx_names,
-                 tuple(rows), tuple(notes))
+    return Table(f"{design.name}: link at {p.frequency / 1e6:g} MHz", columns=rx_names,
+                 rows=tuple(rows), notes=tuple(notes))
 
 
 def _clean(z: np.ndarray) -> np.ndarray:
@@ -375,36 +387,37 @@ def study_table(names, results, design: Design, title: str) -> Table:
     Table
     """
     ref = results[0]
-    rows = [Row("L TX", "uH", tuple(r.tx_inductance for r in results)),
-            Row("L TX change", "percent",
-                tuple(r.tx_inductance / ref.tx_inductance - 1 for r in results))]
+    rows = [Row("L TX", unit="uH", values=tuple(r.tx_inductance for r in results)),
+            Row("L TX change", unit="percent",
+                values=tuple(r.tx_inductance / ref.tx_inductance - 1 for r in results))]
     for i, unit in enumerate(design.units):
-        rows.append(Row(f"k {unit.name}", "", tuple(r.coupling[i] for r in results)))
+        rows.append(Row(f"k {unit.name}", unit="",
+                        values=tuple(r.coupling[i] for r in results)))
     loop = "loop" if design.drive_loop else "direct"
     for i, unit in enumerate(design.units):
-        rows.append(Row(f"max efficiency {unit.name} alone (pair_{loop})", "percent",
-                        tuple(r.pair_as_driven[i] for r in results)))
-    rows.append(Row(f"max efficiency all RX (joint_{loop})", "percent",
-                    tuple(r.joint_as_driven for r in results)))
+        rows.append(Row(f"max efficiency {unit.name} alone (pair_{loop})", unit="percent",
+                        values=tuple(r.pair_as_driven[i] for r in results)))
+    rows.append(Row(f"max efficiency all RX (joint_{loop})", unit="percent",
+                    values=tuple(r.joint_as_driven for r in results)))
     if ref.pair_direct is not None and (design.drive_loop is not None):
-        rows.append(Row("lowest RX alone, TX driven directly (pair_direct)", "percent",
-                        tuple(float(np.min(r.pair_direct)) for r in results)))
+        rows.append(Row("lowest RX alone, TX driven directly (pair_direct)", unit="percent",
+                        values=tuple(float(np.min(r.pair_direct)) for r in results)))
     if ref.fixed_efficiency is not None:
-        rows.append(Row("efficiency with straight-body tuning", "percent",
-                        tuple(r.fixed_efficiency for r in results)))
-        rows.append(Row("lost to fixed tuning", POINTS,
-                        tuple(r.joint_as_driven - r.fixed_efficiency
-                              for r in results)))
+        rows.append(Row("efficiency with straight-body tuning", unit="percent",
+                        values=tuple(r.fixed_efficiency for r in results)))
+        rows.append(Row("lost to fixed tuning", unit=POINTS,
+                        values=tuple(r.joint_as_driven - r.fixed_efficiency
+                                     for r in results)))
     measures = (f"each unit alone: pair_{loop} (matched); all RX: joint_{loop} (matched); "
                 + ("lowest RX alone: pair_direct; " if design.drive_loop else "")
                 + f"straight-body tuning: joint_{loop} with the straight body's capacitors "
                   "and loads")
-    notes = (Row("file", None, (design.source or "",)),
-             Row("frequency", "MHz", (design.frequency,)),
-             Row("drive", None, ("through the drive loop" if design.drive_loop else
-                                 "TX driven directly",)),
-             Row("measures", None, (measures,)))
-    return Table(title, tuple(names), tuple(rows), notes)
+    notes = (Row("file", unit=None, values=(design.source or "",)),
+             Row("frequency", unit="MHz", values=(design.frequency,)),
+             Row("drive", unit=None, values=("through the drive loop" if design.drive_loop
+                                             else "TX driven directly",)),
+             Row("measures", unit=None, values=(measures,)))
+    return Table(title, columns=tuple(names), rows=tuple(rows), notes=notes)
 
 
 def width_table(study, design: Design) -> Table:
@@ -427,29 +440,32 @@ def width_table(study, design: Design) -> Table:
     """
     points = study.points
     metal = ", ".join(study.metal)
-    rows = [Row("max efficiency", "percent", tuple(p.efficiency for p in points))]
+    rows = [Row("max efficiency", unit="percent",
+                values=tuple(p.efficiency for p in points))]
     if study.metal:
-        rows += [Row(f"with {metal}", "percent",
-                     tuple(p.efficiency_with_metal for p in points)),
-                 Row(f"cost of {metal}", POINTS,
-                     tuple(p.efficiency - p.efficiency_with_metal for p in points))]
+        rows += [Row(f"with {metal}", unit="percent",
+                     values=tuple(p.efficiency_with_metal for p in points)),
+                 Row(f"cost of {metal}", unit=POINTS,
+                     values=tuple(p.efficiency - p.efficiency_with_metal for p in points))]
     if study.loop_rule is not None:
-        rows += [Row("drive loop side", "cm", tuple(p.loop_side for p in points)),
-                 Row("k drive loop to TX", "", tuple(p.loop_coupling for p in points))]
+        rows += [Row("drive loop side", unit="cm", values=tuple(p.loop_side for p in points)),
+                 Row("k drive loop to TX", unit="",
+                     values=tuple(p.loop_coupling for p in points))]
     best = study.best()
-    notes = [Row("measure", None, (f"{study.measure}: {study.measure.description}",))]
+    notes = [Row("measure", unit=None,
+                 values=(f"{study.measure}: {study.measure.description}",))]
     if study.unit is not None:
-        notes.append(Row("receiver", None, (f"{study.unit}'s RX",)))
+        notes.append(Row("receiver", unit=None, values=(f"{study.unit}'s RX",)))
     if study.loop_rule is not None:
-        notes.append(Row("drive loop", None, (study.loop_rule,)))
-    notes.append(Row("best width", "cm", (best.width,)))
+        notes.append(Row("drive loop", unit=None, values=(study.loop_rule,)))
+    notes.append(Row("best width", unit="cm", values=(best.width,)))
     if study.metal:
-        notes.append(Row(f"best width with {metal}", "cm",
-                         (study.best(with_metal=True).width,)))
+        notes.append(Row(f"best width with {metal}", unit="cm",
+                         values=(study.best(with_metal=True).width,)))
     return Table(f"{design.name}: maximum efficiency against the TX width "
-                 f"({study.measure.name})", tuple(format_quantity(p.width, "cm", 3)
-                                                   for p in points), tuple(rows),
-                 tuple(notes))
+                 f"({study.measure.name})",
+                 columns=tuple(format_quantity(p.width, "cm", 3) for p in points),
+                 rows=tuple(rows), notes=tuple(notes))
 
 
 def metal_table(effects, design: Design) -> Table:
@@ -471,28 +487,32 @@ def metal_table(effects, design: Design) -> Table:
     coils = [c.name for c in design.coils()]
     rows = []
     for i, name in enumerate(coils[:1 + len(design.units)]):
-        rows.append(Row(f"L {name} change", "percent",
-                        tuple(e.inductance[i] / ref.inductance[i] - 1 for e in effects)))
-        rows.append(Row(f"R {name}", "ohm", tuple(e.resistance[i] for e in effects)))
-        rows.append(Row(f"resonance shift {name}", "kHz",
-                        tuple(e.resonance_shift[i] for e in effects)))
+        rows.append(Row(f"L {name} change", unit="percent",
+                        values=tuple(e.inductance[i] / ref.inductance[i] - 1 for e in effects)))
+        rows.append(Row(f"R {name}", unit="ohm",
+                        values=tuple(e.resistance[i] for e in effects)))
+        rows.append(Row(f"resonance shift {name}", unit="kHz",
+                        values=tuple(e.resonance_shift[i] for e in effects)))
     for i, unit in enumerate(design.units):
-        rows.append(Row(f"k {unit.name}", "", tuple(e.coupling[i] for e in effects)))
+        rows.append(Row(f"k {unit.name}", unit="",
+                        values=tuple(e.coupling[i] for e in effects)))
     loop = "loop" if design.drive_loop else "direct"
-    rows.append(Row(f"max efficiency all RX (joint_{loop})", "percent",
-                    tuple(e.joint_as_driven for e in effects)))
-    rows.append(Row("efficiency at the loads without metal", "percent",
-                    tuple(e.fixed_efficiency for e in effects)))
-    rows.append(Row("efficiency drop", POINTS,
-                    tuple(ref.joint_as_driven - e.joint_as_driven for e in effects)))
-    notes = (Row("file", None, (design.source or "",)),
-             Row("measure", None, (f"joint_{loop} (fixed): all RX, the capacitors of the "
-                                   "metal-free body",)),
-             Row("frequency", "MHz", (design.frequency,)),
-             Row("objects", None, (", ".join(f"{m.name} ({m.kind}, {m.conductor.name})"
-                                             for m in design.metal) or "none",)))
+    rows.append(Row(f"max efficiency all RX (joint_{loop})", unit="percent",
+                    values=tuple(e.joint_as_driven for e in effects)))
+    rows.append(Row("efficiency at the loads without metal", unit="percent",
+                    values=tuple(e.fixed_efficiency for e in effects)))
+    rows.append(Row("efficiency drop", unit=POINTS,
+                    values=tuple(ref.joint_as_driven - e.joint_as_driven for e in effects)))
+    notes = (Row("file", unit=None, values=(design.source or "",)),
+             Row("measure", unit=None,
+                 values=(f"joint_{loop} (fixed): all RX, the capacitors of the metal-free "
+                         "body",)),
+             Row("frequency", unit="MHz", values=(design.frequency,)),
+             Row("objects", unit=None,
+                 values=(", ".join(f"{m.name} ({m.kind}, {m.conductor.name})"
+                                   for m in design.metal) or "none",)))
     return Table(f"{design.name}: conducting objects near the coils",
-                 tuple(e.name for e in effects), tuple(rows), notes)
+                 columns=tuple(e.name for e in effects), rows=tuple(rows), notes=notes)
 
 
 def ferrite_table(rows, design: Design, height: float) -> Table:
@@ -516,9 +536,10 @@ def ferrite_table(rows, design: Design, height: float) -> Table:
     """
     return Table(f"{design.name}: a stainless plane {100 * height:g} cm above the TX, and "
                  "ferrite sheets on it (layered half-space model)",
-                 tuple(name for name, _ in rows),
-                 (Row(f"max efficiency all RX (joint_{'loop' if design.drive_loop else 'direct'})",
-                      "percent", tuple(e for _, e in rows)),))
+                 columns=tuple(name for name, _ in rows),
+                 rows=(Row("max efficiency all RX "
+                           f"(joint_{'loop' if design.drive_loop else 'direct'})",
+                           unit="percent", values=tuple(e for _, e in rows)),))
 
 
 def pipe_table(rows, design: Design) -> Table:
@@ -538,9 +559,9 @@ def pipe_table(rows, design: Design) -> Table:
         One column per case, the drop in percentage points.
     """
     return Table(f"{design.name}: efficiency drop caused by the pipe",
-                 tuple(f"r {100 * r:g} cm, h {100 * h:g} cm" for r, h, _ in rows),
-                 (Row(f"drop of joint_{'loop' if design.drive_loop else 'direct'}", POINTS,
-                      tuple(d for _, _, d in rows)),))
+                 columns=tuple(f"r {100 * r:g} cm, h {100 * h:g} cm" for r, h, _ in rows),
+                 rows=(Row(f"drop of joint_{'loop' if design.drive_loop else 'direct'}",
+                           unit=POINTS, values=tuple(d for _, _, d in rows)),))
 
 
 def reference_table(params: CoilParameters, design: Design, reference: Reference) -> Table:
@@ -574,14 +595,16 @@ def reference_table(params: CoilParameters, design: Design, reference: Reference
             return omega * coil.inductance / coil.resistance
         return nan if value is None else value
 
-    rows = (Row("L", "uH", (params.inductance[tx, tx], given("tx", "inductance"),
-                            params.inductance[rx, rx], given("rx", "inductance"))),
-            Row("R", "ohm", (params.resistance[tx], given("tx", "resistance"),
-                             params.resistance[rx], given("rx", "resistance"))),
-            Row("Q", "", (params.quality_factor[tx], given("tx", "quality_factor"),
-                          params.quality_factor[rx], given("rx", "quality_factor"))),
-            Row("k TX-RX", "", (params.coupling[tx, rx], nan, params.coupling[tx, rx], nan)))
+    rows = (Row("L", unit="uH", values=(params.inductance[tx, tx], given("tx", "inductance"),
+                                        params.inductance[rx, rx], given("rx", "inductance"))),
+            Row("R", unit="ohm", values=(params.resistance[tx], given("tx", "resistance"),
+                                         params.resistance[rx], given("rx", "resistance"))),
+            Row("Q", unit="", values=(params.quality_factor[tx], given("tx", "quality_factor"),
+                                      params.quality_factor[rx],
+                                      given("rx", "quality_factor"))),
+            Row("k TX-RX", unit="",
+                values=(params.coupling[tx, rx], nan, params.coupling[tx, rx], nan)))
     return Table(f"{design.name}: the model's coils against the reference "
                  f"({reference.source})",
-                 ("TX model", "TX reference", "RX model", "RX reference"), rows,
-                 (Row("frequency", "MHz", (params.frequency,)),))
+                 columns=("TX model", "TX reference", "RX model", "RX reference"), rows=rows,
+                 notes=(Row("frequency", unit="MHz", values=(params.frequency,)),))
