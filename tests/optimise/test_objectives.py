@@ -38,8 +38,8 @@ def test_unit_count_and_a_front_against_it():
 
     design = read_design(Path(__file__).parents[2] / "coil_designs" / "kanada2025.toml")
     assert COSTS["unit_count"](design) == 3.0
-    problem = Problem(design, ("units.count",), ((1, 4),), "dc_efficiency", (),
-                      ("units.count",))
+    problem = Problem(design, names=("units.count",), bounds=((1, 4),),
+                      objective="dc_efficiency", constraints=(), integer=("units.count",))
     front = pareto_front(problem, "unit_count", n=4, seed=0)
     counts = [row["unit_count"] for row in front.table]
     eff = [row["dc_efficiency"] for row in front.table]

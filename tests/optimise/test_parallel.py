@@ -12,7 +12,7 @@ KW = {"seed": 4, "maxiter": 3, "popsize": 4, "progress": False}
 
 @pytest.fixture(scope="module")
 def problem(design):
-    return Problem(design, ["tx.width"], [(0.02, 0.08)], objective="link_efficiency")
+    return Problem(design, names=["tx.width"], bounds=[(0.02, 0.08)], objective="link_efficiency")
 
 
 @pytest.fixture(scope="module")

@@ -32,7 +32,7 @@ def test_is_dominated_bad_input(values, senses, match):
 
 
 def test_front_on_the_real_design_is_non_dominated_and_sorted(design):
-    p = Problem(design, ["tx.width"], [(0.02, 0.08)], objective="link_efficiency")
+    p = Problem(design, names=["tx.width"], bounds=[(0.02, 0.08)], objective="link_efficiency")
     front = pareto_front(p, "conductor_mass", n=8, seed=1)
     assert front.senses == ("max", "min") and front.values.shape == (8, 2)
     assert front.feasible.all() and front.x.shape == (8, 1)
@@ -59,7 +59,7 @@ def front_design(design, row):
 
 
 def test_constraints_exclude_points_from_the_front(design):
-    p = Problem(design, ["tx.width"], [(0.02, 0.08)], objective="link_efficiency",
+    p = Problem(design, names=["tx.width"], bounds=[(0.02, 0.08)], objective="link_efficiency",
                 constraints=[("max_mass", 0.0502)])
     front = pareto_front(p, "conductor_length", n=8)
     assert not front.feasible.all()
@@ -73,7 +73,7 @@ def test_constraints_exclude_points_from_the_front(design):
     ({"objective_b": "mass"}, "`mass` must be a known objective"),
 ])
 def test_bad_arguments(design, kwargs, match):
-    p = Problem(design, ["tx.width"], [(0.02, 0.08)])
+    p = Problem(design, names=["tx.width"], bounds=[(0.02, 0.08)])
     args = {"problem": p, "objective_b": "conductor_mass", **kwargs}
     with pytest.raises(InputError, match=match):
         pareto_front(**args)

@@ -20,8 +20,8 @@ from . import analytic
 
 @pytest.fixture
 def bowl2(design):
-    return Problem(design, ["tx.width", "tx_rx_distance"], [(0.02, 0.08), (0.005, 0.02)],
-                   objective=analytic.bowl)
+    return Problem(design, names=["tx.width", "tx_rx_distance"],
+                   bounds=[(0.02, 0.08), (0.005, 0.02)], objective=analytic.bowl)
 
 
 def same(a, b):
@@ -54,7 +54,7 @@ def test_bad_problem(design, kwargs, match):
 
 
 def test_integer_parameters_are_rounded_before_they_are_applied(design):
-    p = Problem(design, ["tx.turns", "tx.width"], [(1, 5), (0.02, 0.08)],
+    p = Problem(design, names=["tx.turns", "tx.width"], bounds=[(1, 5), (0.02, 0.08)],
                 integer=["tx.turns"], objective=analytic.bowl)
     point = p.point([2.6, 0.0312345678901234])
     assert point == {"tx.turns": 3.0, "tx.width": 0.0312345678901}
@@ -66,7 +66,7 @@ def test_integer_parameters_are_rounded_before_they_are_applied(design):
 
 
 def test_evaluate_feasible_infeasible_failing(design):
-    p = Problem(design, ["tx.width"], [(0.02, 0.08)], objective=analytic.width,
+    p = Problem(design, names=["tx.width"], bounds=[(0.02, 0.08)], objective=analytic.width,
                 constraints=[("max_mass", 0.052)], penalty=100.0)
     ok = evaluate(p, [0.03])
     mass = conductor_mass(apply_parameters(design, {"tx.width": 0.03}))
@@ -84,8 +84,8 @@ def test_evaluate_feasible_infeasible_failing(design):
 # ---- the optimiser on an analytic objective ---------------------------------------------
 
 def test_de_finds_the_analytic_optimum(design):
-    p = Problem(design, ["tx.width", "tx_rx_distance", "tx.turns"],
-                [(0.02, 0.08), (0.005, 0.02), (1, 5)], objective=analytic.bowl,
+    p = Problem(design, names=["tx.width", "tx_rx_distance", "tx.turns"],
+                bounds=[(0.02, 0.08), (0.005, 0.02), (1, 5)], objective=analytic.bowl,
                 integer=["tx.turns"])
     r = optimise(p, seed=3, maxiter=60, popsize=10, tol=1e-8, progress=False)
     assert r.x["tx.turns"] == 3.0
@@ -116,7 +116,7 @@ def test_same_seed_same_result_other_seed_other_path(bowl2):
 
 
 def test_resume_after_interruption_replays_the_cache(design, tmp_path):
-    p = Problem(design, ["tx.width", "tx_rx_distance"], [(0.02, 0.08), (0.005, 0.02)],
+    p = Problem(design, names=["tx.width", "tx_rx_distance"], bounds=[(0.02, 0.08), (0.005, 0.02)],
                 objective=analytic.counted_bowl)
     kwargs = {"seed": 5, "maxiter": 8, "popsize": 5, "progress": False}
     analytic.STATE.update(calls=0, interrupt_at=None)
@@ -142,12 +142,12 @@ def test_the_cache_serves_every_problem_that_evaluates_the_same_designs(design, 
     # evaluations are of the same designs, so the cache answers them all.
     edited = apply_parameters(design, {"tx.width": 0.05})
     moved = apply_parameters(design, {"tx_rx_distance": 0.012})  # not a parameter: other designs
-    problems = [Problem(d, ["tx.width"], [(0.02, 0.08)], objective=analytic.counted_bowl)
-                for d in (design, edited, moved)]
+    problems = [Problem(d, names=["tx.width"], bounds=[(0.02, 0.08)],
+                        objective=analytic.counted_bowl) for d in (design, edited, moved)]
     point = problems[0].point([0.031])
     keys = [p.key(point) for p in problems]
     assert keys[0] == keys[1] != keys[2]
-    assert Problem(design, ["tx.width"], [(0.02, 0.08)], objective=analytic.bowl).key(
+    assert Problem(design, names=["tx.width"], bounds=[(0.02, 0.08)], objective=analytic.bowl).key(
         point) != keys[0]  # another objective
     kwargs = {"seed": 3, "maxiter": 3, "popsize": 4, "progress": False,
               "cache": tmp_path}
@@ -172,8 +172,8 @@ def test_a_corrupt_cache_file_is_reported(bowl2, tmp_path):
 
 def test_mass_constraint_moves_the_optimum_to_the_feasible_boundary(design):
     limit = conductor_mass(apply_parameters(design, {"tx.width": 0.05}))
-    free = Problem(design, ["tx.width"], [(0.02, 0.08)], objective=analytic.width)
-    capped = Problem(design, ["tx.width"], [(0.02, 0.08)], objective=analytic.width,
+    free = Problem(design, names=["tx.width"], bounds=[(0.02, 0.08)], objective=analytic.width)
+    capped = Problem(design, names=["tx.width"], bounds=[(0.02, 0.08)], objective=analytic.width,
                      constraints=[("max_mass", limit)])
     r_free = optimise(free, seed=0, maxiter=40, popsize=8, tol=1e-8, progress=False)
     r = optimise(capped, seed=0, maxiter=40, popsize=8, tol=1e-8, progress=False)
@@ -186,7 +186,7 @@ def test_mass_constraint_moves_the_optimum_to_the_feasible_boundary(design):
 
 
 def test_no_feasible_point_is_reported_not_hidden(design):
-    p = Problem(design, ["tx.width"], [(0.02, 0.08)], objective=analytic.width,
+    p = Problem(design, names=["tx.width"], bounds=[(0.02, 0.08)], objective=analytic.width,
                 constraints=[("max_mass", 0.001)])
     r = optimise(p, seed=0, maxiter=3, popsize=4, progress=False)
     assert not r.feasible and not r.success and r.margins["max_mass"] < 0
@@ -196,7 +196,7 @@ def test_no_feasible_point_is_reported_not_hidden(design):
 # ---- the real design: matches a brute-force search ----------------------------------------
 
 def test_tx_width_for_link_efficiency_matches_brute_force(design):
-    p = Problem(design, ["tx.width"], [(0.02, 0.08)], objective="link_efficiency")
+    p = Problem(design, names=["tx.width"], bounds=[(0.02, 0.08)], objective="link_efficiency")
     r = optimise(p, seed=0, maxiter=10, popsize=5, progress=False)
     grid = np.linspace(0.02, 0.08, 13)
     values = [link_efficiency(apply_parameters(design, {"tx.width": w})) for w in grid]

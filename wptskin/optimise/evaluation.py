@@ -44,7 +44,7 @@ from wptskin.sweep.parameters import apply_parameters
 __all__ = ["Evaluation", "evaluate", "BatchEvaluator"]
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class Evaluation:
     """One evaluated point.
 
@@ -78,8 +78,9 @@ class Evaluation:
     @classmethod
     def from_json(cls, data: dict) -> Evaluation:
         """The evaluation from :meth:`to_json`'s dict."""
-        return cls(dict(data["x"]), float(data["objective"]), dict(data["margins"]),
-                   bool(data["feasible"]), str(data["error"]), float(data["cost"]))
+        return cls(x=dict(data["x"]), objective=float(data["objective"]),
+                   margins=dict(data["margins"]), feasible=bool(data["feasible"]),
+                   error=str(data["error"]), cost=float(data["cost"]))
 
 
 def evaluate(problem: Problem, x, cache=None) -> Evaluation:
@@ -105,8 +106,8 @@ def evaluate(problem: Problem, x, cache=None) -> Evaluation:
     Examples
     --------
     >>> from wptskin.iotools import read_design
-    >>> p = Problem(read_design("coil_designs/kanada2025.toml"), ["tx.width"],
-    ...             [(0.02, 0.08)], constraints=[("max_mass", 0.06)])
+    >>> p = Problem(read_design("coil_designs/kanada2025.toml"), names=["tx.width"],
+    ...             bounds=[(0.02, 0.08)], constraints=[("max_mass", 0.06)])
     >>> e = evaluate(p, [0.04])
     >>> round(e.objective, 4), e.feasible, round(e.cost, 4)
     (0.7793, True, -0.7793)
@@ -127,11 +128,13 @@ def evaluate(problem: Problem, x, cache=None) -> Evaluation:
         margins = {name: float(CONSTRAINTS[name](design, limit))
                    for name, limit in problem.constraints}
     except WptskinError as err:
-        return Evaluation(point, float("nan"), {}, False, str(err), 2 * problem.penalty)
+        return Evaluation(x=point, objective=float("nan"), margins={}, feasible=False,
+                          error=str(err), cost=2 * problem.penalty)
     violation = sum(max(0.0, -m) for m in margins.values())
     feasible = all(m >= 0 for m in margins.values())
     cost = -value if feasible else problem.penalty + violation
-    return Evaluation(point, value, margins, feasible, "", float(cost))
+    return Evaluation(x=point, objective=value, margins=margins, feasible=feasible, error="",
+                      cost=float(cost))
 
 
 def _evaluate_point(problem: Problem, point: dict) -> Evaluation:

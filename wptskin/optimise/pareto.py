@@ -73,7 +73,7 @@ def is_dominated(values, senses=("max", "max")) -> np.ndarray:
     return out
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class ParetoFront:
     """The sample and its non-dominated set.
 
@@ -190,5 +190,6 @@ def pareto_front(problem: Problem, objective_b: str | Callable, n: int = 64, see
              for i in front]
     x = np.array([[e.x[name] for name in problem.names] for e in ea], dtype=float)
     errors = tuple(a.error or b.error for a, b in zip(ea, eb, strict=True))
-    return ParetoFront(problem.names, names_ab, senses, x, values, feasible, front, table,
-                       errors)
+    return ParetoFront(names=problem.names, objectives=names_ab, senses=senses, x=x,
+                       values=values, feasible=feasible, front=front, table=table,
+                       errors=errors)

@@ -18,7 +18,7 @@ import hashlib
 import json
 import math
 from collections.abc import Callable, Mapping
-from dataclasses import dataclass, field
+from dataclasses import KW_ONLY, dataclass, field
 from functools import cached_property
 
 import numpy as np
@@ -81,6 +81,7 @@ class Problem:
     """
 
     design: Design
+    _: KW_ONLY
     names: tuple
     bounds: tuple
     objective: str | Callable = "link_efficiency"

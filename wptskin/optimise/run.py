@@ -41,7 +41,7 @@ METHODS = ("differential_evolution", "local")
 LOCAL_METHODS = ("Powell", "Nelder-Mead")
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class OptimisationResult:
     """The outcome of :func:`optimise`.
 
@@ -212,10 +212,12 @@ def optimise(problem: Problem, method: str = "differential_evolution", seed: int
                            options={"maxiter": maxiter})
             label = f"local:{local_method}"
         best = min((e for e in runner.history), key=lambda e: e.cost)
-    return OptimisationResult(dict(best.x), best.objective, dict(best.margins),
-                              best.feasible, len(runner.history), runner.n_computed,
-                              tuple(runner.history), seed, label, str(res.message),
-                              bool(res.success) and best.feasible, int(res.nit))
+    return OptimisationResult(x=dict(best.x), objective=best.objective,
+                              margins=dict(best.margins), feasible=best.feasible,
+                              n_evaluations=len(runner.history), n_computed=runner.n_computed,
+                              history=tuple(runner.history), seed=seed, method=label,
+                              message=str(res.message),
+                              success=bool(res.success) and best.feasible, nit=int(res.nit))
 
 
 def sensitivity(problem: Problem, x, rel_step: float = 0.05, workers: int | None = None,

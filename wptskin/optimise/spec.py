@@ -103,12 +103,13 @@ def problem_from_design(design: Design) -> Problem:
         except InputError as err:
             raise InputError(f"{_where(design, 'measure')}: {err.message}") from err
         options = (("measure", f"{measure.name}/{measure.tuning}"),)
-    return Problem(design, tuple(names), tuple(bounds), spec.objective, tuple(constraints),
-                   tuple(n for n in names if n in INTEGER_PARAMETERS),
+    return Problem(design, names=tuple(names), bounds=tuple(bounds), objective=spec.objective,
+                   constraints=tuple(constraints),
+                   integer=tuple(n for n in names if n in INTEGER_PARAMETERS),
                    objective_options=options)
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class DesignStudy:
     """The optimisation a design asks for, run.
 
@@ -196,8 +197,10 @@ def design_study(design: Design, workers=None, scheduler=None, cache=None,
                              f"{list(spec.pareto)}.")
         # the front's efficiency in the same measure as the objective's
         options = problem.objective_options if first in MEASURED_OBJECTIVES else ()
-        pair = Problem(design, problem.names, problem.bounds, first, problem.constraints,
-                       problem.integer, objective_options=options)
+        pair = Problem(design, names=problem.names, bounds=problem.bounds, objective=first,
+                       constraints=problem.constraints, integer=problem.integer,
+                       objective_options=options)
         front = pareto_front(pair, second, n=spec.samples, seed=spec.seed, workers=workers,
                              scheduler=scheduler, cache=cache, progress=progress)
-    return DesignStudy(problem, result, float(own.objective), values, sens, front)
+    return DesignStudy(problem=problem, result=result, at_design=float(own.objective),
+                       design_values=values, sensitivity=sens, pareto=front)
