@@ -89,7 +89,7 @@ def test_objects_are_the_non_metals_and_the_designs_metal(kanada, derived):
     assert studies.object_names(dataclasses.replace(derived, metal=())) == [
         "none", "wood", "water bottle"]
     cases = studies.experiments(kanada, "distance")
-    assert [(c.conditions.distance, c.conditions.joint_units) for c in cases] == [
+    assert [(c.conditions.tx_rx_distance, c.conditions.joint_units) for c in cases] == [
         (d, units) for d in (0.005, 0.01, 0.015, 0.02) for units in (False, True)]
     with pytest.raises(InputError, match="`group` must be 'distance' or 'objects'"):
         studies.experiments(kanada, "bending")

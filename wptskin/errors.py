@@ -121,7 +121,7 @@ def deprecated_alias(owner: str, old: str, new: str) -> property:
     return property(get, doc=f"Deprecated alias of :attr:`{new}` (kept one release).")
 
 
-def renamed_parameter(old: str, new: str):
+def renamed_parameter(old: str, new: str, name: str | None = None):
     """A decorator: the function takes its keyword argument ``new`` as ``old`` too, warning.
 
     The function's signature is unchanged (its wrapper follows ``__wrapped__``); ``old``
@@ -131,6 +131,9 @@ def renamed_parameter(old: str, new: str):
     ----------
     old, new : str
         The deprecated keyword and the one that replaces it.
+    name : str, optional
+        The callable's name in the message (default the function's ``__name__``; a
+        record's ``__init__`` is wrapped with the record's name).
 
     Examples
     --------
@@ -145,15 +148,15 @@ def renamed_parameter(old: str, new: str):
     (0.25, '`coupling(mutual=...)` is deprecated; use `mutual_inductance=...`')
     """
     def decorate(function):
-        name = function.__name__
+        called = function.__name__ if name is None else name
 
         @functools.wraps(function)
         def wrapper(*args, **kwargs):
             if old in kwargs:
                 if new in kwargs:
-                    raise TypeError(f"{name}() got both `{new}` and its deprecated name "
+                    raise TypeError(f"{called}() got both `{new}` and its deprecated name "
                                     f"`{old}`; pass `{new}` only.")
-                warn_renamed(f"{name}({old}=...)", f"{new}=...", stacklevel=2)
+                warn_renamed(f"{called}({old}=...)", f"{new}=...", stacklevel=2)
                 kwargs[new] = kwargs.pop(old)
             return function(*args, **kwargs)
 

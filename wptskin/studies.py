@@ -181,12 +181,12 @@ def experiments(design: Design, group: str) -> list[Experiment]:
         motors = any(m.under_units for m in design.metal)
         return [Experiment(f"distance_{1000 * d:g}mm{'_units' if units else ''}",
                            group="distance",
-                           conditions=Conditions(distance=d, posture="straight", object="none",
-                                                 joint_units=units))
+                           conditions=Conditions(tx_rx_distance=d, posture="straight",
+                                                 object="none", joint_units=units))
                 for d in distance_values(design) for units in (False, True)[:1 + motors]]
     if group == "objects":
         return [Experiment(f"object_{name.replace(' ', '_')}", group="objects",
-                           conditions=Conditions(distance=design.tx_rx_distance,
+                           conditions=Conditions(tx_rx_distance=design.tx_rx_distance,
                                                  posture="straight", object=name,
                                                  joint_units=False))
                 for name in object_names(design)]
@@ -208,7 +208,7 @@ def experiment_rows(design: Design, group: str) -> list[dict]:
         z = port_impedance(experiment_link(design, e), f0, ports)
         eta = float(two_port(f0, z).efficiency[0])
         c = e.conditions
-        rows.append({"file": e.name, "synthetic": False, "distance": c.distance,
+        rows.append({"file": e.name, "synthetic": False, "distance": c.tx_rx_distance,
                      "posture": c.posture, "bend_radius": c.bend_radius or math.nan,
                      "object": c.object, "joint_units": c.joint_units, "efficiency": eta,
                      "efficiency_error": math.nan})

@@ -16,7 +16,7 @@ capacitors = true
 synthetic = false
 
 [conditions]
-distance = "1.5 cm"
+tx_rx_distance = "1.5 cm"
 posture = "C"
 bend_radius = "30 mm"
 object = "metal pipe"
@@ -30,7 +30,7 @@ def test_reads_every_key(tmp_path):
     car = read_sidecar(path)
     assert car.ports == ("drive", "unit 1") and car.capacitors and not car.synthetic
     c = car.conditions
-    assert c.distance == pytest.approx(0.015, rel=1e-15, abs=0)
+    assert c.tx_rx_distance == pytest.approx(0.015, rel=1e-15, abs=0)
     assert c.bend_radius == pytest.approx(0.03, rel=1e-15, abs=0)
     assert (c.posture, c.object, c.joint_units) == ("C", "metal pipe", True)
     assert car.path == str(path)
@@ -44,16 +44,16 @@ def test_everything_is_optional(tmp_path):
 
 def test_round_trip_and_never_overwrites(tmp_path):
     car = Sidecar(description="x", ports=("tx", "unit 2"), capacitors=False, synthetic=True,
-                  source="model", conditions=Conditions(distance=0.005, posture="S",
+                  source="model", conditions=Conditions(tx_rx_distance=0.005, posture="S",
                                                         bend_radius=0.09, object="wood",
                                                         joint_units=False))
     path = write_sidecar(tmp_path / "a.toml", car)
     back = read_sidecar(path)
     assert back == Sidecar(path=str(path), **{k: getattr(car, k) for k in (
         "description", "ports", "capacitors", "synthetic", "source", "licence")},
-        conditions=Conditions(distance=pytest.approx(0.005, rel=1e-12, abs=0), posture="S",
-                              bend_radius=pytest.approx(0.09, rel=1e-12, abs=0), object="wood",
-                              joint_units=False))
+        conditions=Conditions(tx_rx_distance=pytest.approx(0.005, rel=1e-12, abs=0),
+                              posture="S", bend_radius=pytest.approx(0.09, rel=1e-12, abs=0),
+                              object="wood", joint_units=False))
     before = path.read_bytes()
     with pytest.raises(InputError, match="never overwritten"):
         write_sidecar(path, Sidecar())
@@ -66,11 +66,13 @@ def test_sidecar_path():
 
 
 @pytest.mark.parametrize("old, new, error, match, line", [
-    ('distance = "1.5 cm"', 'distanse = "1.5 cm"', InputError,
-     r"`conditions.distanse` is not a known key.*Did you mean `distance`", 8),
-    ('distance = "1.5 cm"', 'distance = "1.5 kg"', UnitError, r"conditions.distance", 8),
-    ('distance = "1.5 cm"', 'distance = 1.5', UnitError, "written as a string", 8),
-    ('distance = "1.5 cm"', 'distance = "-1 cm"', InputError, "positive length", 8),
+    ('tx_rx_distance = "1.5 cm"', 'tx_rx_distanse = "1.5 cm"', InputError,
+     r"`conditions.tx_rx_distanse` is not a known key.*Did you mean `tx_rx_distance`", 8),
+    ('tx_rx_distance = "1.5 cm"', 'tx_rx_distance = "1.5 kg"', UnitError,
+     r"conditions.tx_rx_distance", 8),
+    ('tx_rx_distance = "1.5 cm"', 'tx_rx_distance = 1.5', UnitError, "written as a string", 8),
+    ('tx_rx_distance = "1.5 cm"', 'tx_rx_distance = "-1 cm"', InputError,
+     r"`conditions.tx_rx_distance` must be a positive length", 8),
     ('posture = "C"', 'posture = "U"', InputError, r"`conditions.posture` must be one of", 9),
     ('bend_radius = "30 mm"\n', '', InputError, "bend_radius` must be given for a C", 9),
     ('posture = "C"\n', '', InputError, 'must come with posture = "C" or "S"', 9),
@@ -155,3 +157,26 @@ def test_series_capacitance_must_agree_with_capacitors(tmp_path):
                        r"`measurement.capacitors` is false .* got 'fit'") as info:
         read_sidecar(path)
     assert info.value.line == 3
+
+
+def test_the_old_name_distance_is_read_and_taken_with_a_warning(tmp_path):
+    path = tmp_path / "old.toml"
+    path.write_text(FULL.replace("tx_rx_distance =", "distance ="))
+    with pytest.warns(DeprecationWarning) as caught:
+        c = read_sidecar(path).conditions
+    assert [str(w.message) for w in caught] == [
+        f"{path}:8: `conditions.distance` is deprecated; use `conditions.tx_rx_distance`"]
+    assert caught[0].filename == __file__
+    assert c.tx_rx_distance == pytest.approx(0.015, rel=1e-15, abs=0)
+    with pytest.warns(DeprecationWarning, match=r"`Conditions\.distance` is deprecated; use "
+                      r"`tx_rx_distance`") as caught:
+        assert c.distance == c.tx_rx_distance
+    assert caught[0].filename == __file__
+    with pytest.warns(DeprecationWarning, match=r"`Conditions\(distance=\.\.\.\)` is "
+                      r"deprecated; use `tx_rx_distance=\.\.\.`") as caught:
+        old = Conditions(distance=0.015, posture="C")
+    assert caught[0].filename == __file__
+    assert old == Conditions(tx_rx_distance=0.015, posture="C")
+    path.write_text(FULL.replace("tx_rx_distance =", 'distance = "1 cm"\ntx_rx_distance ='))
+    with pytest.warns(DeprecationWarning), pytest.raises(InputError, match="got both"):
+        read_sidecar(path)

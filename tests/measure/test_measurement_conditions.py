@@ -73,14 +73,14 @@ def test_each_condition_is_modelled(design, name, expected, synthetic):
 
 
 def test_the_design_s_own_conditions_reuse_its_link(design, own):
-    same = Conditions(distance=design.tx_rx_distance, posture="straight", object="none",
+    same = Conditions(tx_rx_distance=design.tx_rx_distance, posture="straight", object="none",
                       joint_units=False)
     model, notes = conditions_link(design, same, link=own)
     assert model is own and notes == ()
 
 
 def test_a_larger_distance_couples_less(design, own):
-    far, notes = conditions_link(design, Conditions(distance=0.02, posture="straight",
+    far, notes = conditions_link(design, Conditions(tx_rx_distance=0.02, posture="straight",
                                                     object="none", joint_units=False))
     assert notes == ()
     assert far.design.tx_rx_distance == 0.02 and design.tx_rx_distance == 0.01
@@ -94,13 +94,13 @@ def test_conditions_not_given_are_the_design_s_and_say_so(design, own):
     assert model is own
     assert notes == ("no measurement conditions are given: the model is the design as "
                      "written",)
-    _, notes = conditions_link(design, Conditions(distance=0.01), link=own)
+    _, notes = conditions_link(design, Conditions(tx_rx_distance=0.01), link=own)
     assert notes == ("the conditions do not give the posture or the object or the joint "
                      "units: the model takes the design's",)
 
 
 def test_what_the_model_cannot_show_is_a_note_or_with_strict_an_error(design, own):
-    full = dict(distance=0.01, posture="straight", joint_units=False)
+    full = dict(tx_rx_distance=0.01, posture="straight", joint_units=False)
     model, notes = conditions_link(design, Conditions(object="chair", **full), link=own)
     assert model is own  # left out: the free-space model
     assert len(notes) == 1 and "does not know the object 'chair'" in notes[0]
@@ -109,7 +109,7 @@ def test_what_the_model_cannot_show_is_a_note_or_with_strict_an_error(design, ow
         conditions_link(design, Conditions(object="chair", **full), strict=True)
     _, notes = conditions_link(design, Conditions(object="steel pipe", **full))
     assert notes == ("the object 'steel pipe' is modelled as the design's metal 'pipe'",)
-    bent = dict(distance=0.01, posture="C", bend_radius=0.06, object="none")
+    bent = dict(tx_rx_distance=0.01, posture="C", bend_radius=0.06, object="none")
     model, notes = conditions_link(design, Conditions(joint_units=True, **bent))
     assert model.bodies == ()
     assert notes == ("the model places the joint units' metal on the straight body only: "
@@ -120,7 +120,7 @@ def test_what_the_model_cannot_show_is_a_note_or_with_strict_an_error(design, ow
 
 def test_spellings_of_a_metal_object_name_the_same_object(design):
     for spelling in ("metal pipe", "Pipe", "metal_pipe", "  metal  PIPE "):
-        text = describe_conditions(design, Conditions(distance=0.01, posture="straight",
+        text = describe_conditions(design, Conditions(tx_rx_distance=0.01, posture="straight",
                                                       object=spelling, joint_units=False))
         assert text.endswith("with the design's metal 'pipe'")
 
@@ -128,7 +128,7 @@ def test_spellings_of_a_metal_object_name_the_same_object(design):
 def test_a_design_without_motors_cannot_hold_joint_units(design):
     bare = dataclasses.replace(design, metal=tuple(m for m in design.metal
                                                    if not m.under_units))
-    _, notes = conditions_link(bare, Conditions(distance=0.01, posture="straight",
+    _, notes = conditions_link(bare, Conditions(tx_rx_distance=0.01, posture="straight",
                                                 object="none", joint_units=True))
     assert notes == ("the design has no metal under its units: the joint units' motors "
                      "are left out",)

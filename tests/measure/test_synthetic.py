@@ -44,7 +44,7 @@ def test_the_papers_experiments(design, kanada):
     groups = [e.group for e in ex]
     assert (groups.count("distance"), groups.count("bending"), groups.count("objects")) == (
         8, 7, 4)
-    assert [e.conditions.distance for e in ex if e.group == "distance"] == [
+    assert [e.conditions.tx_rx_distance for e in ex if e.group == "distance"] == [
         0.005, 0.005, 0.01, 0.01, 0.015, 0.015, 0.02, 0.02]
     assert [e.conditions.object for e in ex if e.group == "objects"] == [
         "none", "wood", "water bottle", "metal pipe"]
@@ -56,20 +56,21 @@ def test_the_papers_experiments(design, kanada):
 
 def test_experiment_links(design):
     units = experiment_link(design, Experiment("x", group="distance", conditions=Conditions(
-        distance=0.015, posture="straight", object="none", joint_units=True)))
+        tx_rx_distance=0.015, posture="straight", object="none", joint_units=True)))
     assert len(units.bodies) == 3 and units.design.tx_rx_distance == 0.015
     pipe = experiment_link(design, Experiment("p", group="objects", conditions=Conditions(
-        distance=0.01, posture="straight", object="metal pipe", joint_units=False)))
+        tx_rx_distance=0.01, posture="straight", object="metal pipe", joint_units=False)))
     assert [b.name for b in pipe.bodies] == ["pipe"]
     wood = experiment_link(design, Experiment("w", group="objects", conditions=Conditions(
-        distance=0.01, posture="straight", object="wood", joint_units=False)))
+        tx_rx_distance=0.01, posture="straight", object="wood", joint_units=False)))
     assert wood.halfspace is not None and wood.bodies == ()
     with pytest.raises(InputError, match="`object` must be one of"):
         experiment_link(design, Experiment("q", group="objects",
                                            conditions=Conditions(object="glass")))
     with pytest.raises(InputError, match="only on the straight body"):
         experiment_link(design, Experiment("q", group="bending", conditions=Conditions(
-            distance=0.01, posture="C", bend_radius=0.03, object="none", joint_units=True)))
+            tx_rx_distance=0.01, posture="C", bend_radius=0.03, object="none",
+            joint_units=True)))
 
 
 def efficiency(design, conditions):
@@ -80,10 +81,10 @@ def efficiency(design, conditions):
 def test_noise_free_trends_are_physical(design):
     # farther is worse; motors under the RX cost a little; the pipe costs much; a
     # non-conducting board nothing (the paper: "almost the same" and a 13.4 % drop)
-    bare = [efficiency(design, Conditions(distance=d, posture="straight", object="none",
+    bare = [efficiency(design, Conditions(tx_rx_distance=d, posture="straight", object="none",
                                           joint_units=False))
             for d in (0.005, 0.01, 0.015, 0.02)]
-    units = [efficiency(design, Conditions(distance=d, posture="straight", object="none",
+    units = [efficiency(design, Conditions(tx_rx_distance=d, posture="straight", object="none",
                                            joint_units=True))
              for d in (0.005, 0.01, 0.015, 0.02)]
     assert np.all(np.diff(bare) < 0) and np.all(np.diff(units) < 0)
@@ -91,11 +92,11 @@ def test_noise_free_trends_are_physical(design):
     assert np.all(np.array(bare) - np.array(units) < 0.06)
     ref = bare[1]
     with pytest.warns(Warning, match="not parallel to the surface"):
-        wood = efficiency(design, Conditions(distance=0.01, posture="straight", object="wood",
-                                             joint_units=False))
+        wood = efficiency(design, Conditions(tx_rx_distance=0.01, posture="straight",
+                                             object="wood", joint_units=False))
     assert abs(wood - ref) < 1e-3
-    pipe = efficiency(design, Conditions(distance=0.01, posture="straight", object="metal pipe",
-                                         joint_units=False))
+    pipe = efficiency(design, Conditions(tx_rx_distance=0.01, posture="straight",
+                                         object="metal pipe", joint_units=False))
     assert ref - pipe > 0.05
 
 

@@ -10,14 +10,16 @@ A measurement ``run7.s2p`` may have ``run7.toml`` beside it::
     synthetic = false              # true: generated from the model, not measured
 
     [conditions]
-    distance = "1 cm"              # TX to RX, centreline to centreline
+    tx_rx_distance = "1 cm"        # TX to RX, centreline to centreline
     posture = "C"                  # "straight", "C" or "S"
     bend_radius = "3 cm"           # for C and S
     object = "metal pipe"          # what lies near the skin; "none" for nothing
     joint_units = true             # the joint units (motors) under the RX coils
 
 Every key is optional; unknown keys, wrong types and units are errors that name the
-file, the line and the key, as in design files.
+file, the line and the key, as in design files. ``conditions.distance``, the name of
+``tx_rx_distance`` before one name per quantity, is read one more release with a
+:class:`DeprecationWarning` naming the file and line.
 
 Two keys speak of capacitors, with two meanings:
 
@@ -36,13 +38,14 @@ Two keys speak of capacitors, with two meanings:
 from __future__ import annotations
 
 import os
+import warnings
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 import tomli_w
 
-from wptskin.errors import InputError, UnitError
+from wptskin.errors import InputError, UnitError, deprecated_alias, renamed_parameter
 from wptskin.iotools import schema as s
 from wptskin.iotools.atomic import atomic_path
 from wptskin.iotools.toml_file import convert, parse_toml, read_bytes
@@ -102,7 +105,8 @@ SIDECAR_SCHEMA = s.Table({
                             "synthetic": s.Boolean(default=False),
                             "source": s.Text(default=""),
                             "licence": s.Text(default="")}, required=False),
-    "conditions": s.Table({"distance": s.Quantity("length", required=False),
+    "conditions": s.Table({"tx_rx_distance": s.Quantity("length", required=False),
+                           "distance": s.Quantity("length", required=False),  # deprecated
                            "posture": s.Choice(POSTURES, required=False),
                            "bend_radius": s.Quantity("length", required=False),
                            "object": s.Text(required=False),
@@ -116,8 +120,10 @@ class Conditions:
 
     Attributes
     ----------
-    distance : float or None
-        TX to RX, centreline to centreline [m].
+    tx_rx_distance : float or None
+        TX to RX, centreline to centreline [m] (as
+        :attr:`wptskin.design.Design.tx_rx_distance`); the old keyword ``distance`` is
+        taken one more release, with a DeprecationWarning.
     posture : {"straight", "C", "S"} or None
         The body's shape.
     bend_radius : float or None
@@ -128,11 +134,18 @@ class Conditions:
         Whether the joint units (their motors) were under the RX coils.
     """
 
-    distance: float | None = None
+    tx_rx_distance: float | None = None
     posture: str | None = None
     bend_radius: float | None = None
     object: str | None = None
     joint_units: bool | None = None
+
+    # The old name, deprecated (one name per quantity, issue 18); kept one release.
+    distance = deprecated_alias("Conditions", "distance", "tx_rx_distance")
+
+
+Conditions.__init__ = renamed_parameter("distance", "tx_rx_distance",
+                                        "Conditions")(Conditions.__init__)
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -175,9 +188,18 @@ def sidecar_path(measurement) -> Path:
     return Path(os.fspath(measurement)).with_suffix(".toml")
 
 
-def _build(values: dict, path: str) -> Sidecar:
+def _build(values: dict, path: str, lines) -> Sidecar:
     m = values["measurement"] or {}
-    c = values["conditions"] or {}
+    c = dict(values["conditions"] or {})
+    if c.get("distance") is not None:
+        line = lines.line(("conditions", "distance"))
+        warnings.warn(f"{path if line is None else f'{path}:{line}'}: `conditions.distance` "
+                      "is deprecated; use `conditions.tx_rx_distance`", DeprecationWarning,
+                      stacklevel=5)  # the caller of read_sidecar
+        if c.get("tx_rx_distance") is not None:
+            raise s.SchemaError("`conditions` must have one of `tx_rx_distance` and its old "
+                                "name `distance`; got both.", ("conditions", "distance"))
+        c["tx_rx_distance"] = c["distance"]
     if c.get("posture") in ("C", "S") and c.get("bend_radius") is None:
         raise s.SchemaError(f"`conditions.bend_radius` must be given for a "
                             f"{c['posture']} posture; got none.", ("conditions", "posture"))
@@ -189,9 +211,10 @@ def _build(values: dict, path: str) -> Sidecar:
     if c.get("bend_radius") is not None and c["bend_radius"] <= 0:
         raise s.SchemaError("`conditions.bend_radius` must be a positive length; got "
                             f"{c['bend_radius']:g} m.", ("conditions", "bend_radius"))
-    if c.get("distance") is not None and c["distance"] <= 0:
-        raise s.SchemaError(f"`conditions.distance` must be a positive length; got "
-                            f"{c['distance']:g} m.", ("conditions", "distance"))
+    if c.get("tx_rx_distance") is not None and c["tx_rx_distance"] <= 0:
+        key = "tx_rx_distance" if c.get("distance") is None else "distance"
+        raise s.SchemaError(f"`conditions.{key}` must be a positive length; got "
+                            f"{c['tx_rx_distance']:g} m.", ("conditions", key))
     ports = m.get("ports")
     settings = m.get("series_capacitance")
     key = ("measurement", "series_capacitance")
@@ -211,7 +234,8 @@ def _build(values: dict, path: str) -> Sidecar:
                    capacitors=m.get("capacitors", True), series_capacitance=settings,
                    synthetic=m.get("synthetic", False),
                    source=m.get("source", ""), licence=m.get("licence", ""),
-                   conditions=Conditions(distance=c.get("distance"), posture=c.get("posture"),
+                   conditions=Conditions(tx_rx_distance=c.get("tx_rx_distance"),
+                                         posture=c.get("posture"),
                                          bend_radius=c.get("bend_radius"), object=c.get("object"),
                                          joint_units=c.get("joint_units")))
 
@@ -240,7 +264,7 @@ def read_sidecar(source) -> Sidecar:
     """
     raw, path = read_bytes(source, "the sidecar file")
     doc, lines = parse_toml(raw, path)
-    return convert(SIDECAR_SCHEMA, doc, lines, path, lambda v: _build(v, path))
+    return convert(SIDECAR_SCHEMA, doc, lines, path, lambda v: _build(v, path, lines))
 
 
 def _length(value: float) -> str:
@@ -272,8 +296,8 @@ def write_sidecar(path, sidecar: Sidecar) -> Path:
             measurement[key] = getattr(sidecar, key)
     c = sidecar.conditions
     conditions = {}
-    if c.distance is not None:
-        conditions["distance"] = _length(c.distance)
+    if c.tx_rx_distance is not None:
+        conditions["tx_rx_distance"] = _length(c.tx_rx_distance)
     if c.posture is not None:
         conditions["posture"] = c.posture
     if c.bend_radius is not None:

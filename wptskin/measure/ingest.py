@@ -259,7 +259,7 @@ def summary_rows(files) -> list[dict]:
         get, err = values.get, errors.get
         row = {"file": item.path, "synthetic": item.sidecar.synthetic,
                "ports": " / ".join(item.sidecar.ports) if item.sidecar.ports else None,
-               "distance": _real(c.distance), "posture": c.posture,
+               "distance": _real(c.tx_rx_distance), "posture": c.posture,
                "bend_radius": _real(c.bend_radius), "object": c.object,
                "joint_units": c.joint_units, "frequency": _real(pt and pt.frequency),
                "points": res.frequency.size}

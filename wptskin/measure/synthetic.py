@@ -94,24 +94,24 @@ def paper_experiments(design: Design) -> list[Experiment]:
         for units in ((False, True) if motors else (False,)):
             out.append(Experiment(f"distance_{100 * d:.1f}cm{'_units' if units else ''}",
                                   group="distance",
-                                  conditions=Conditions(distance=d, posture="straight",
+                                  conditions=Conditions(tx_rx_distance=d, posture="straight",
                                                         object="none", joint_units=units)))
     d0 = design.tx_rx_distance
     out.append(Experiment("bending_straight", group="bending",
-                          conditions=Conditions(distance=d0, posture="straight", object="none",
-                                                joint_units=False)))
+                          conditions=Conditions(tx_rx_distance=d0, posture="straight",
+                                                object="none", joint_units=False)))
     for shape in ("C", "S"):
         for radius in (0.03, 0.06, 0.09):
             out.append(Experiment(f"bending_{shape}_{100 * radius:.0f}cm", group="bending",
-                                  conditions=Conditions(distance=d0, posture=shape,
+                                  conditions=Conditions(tx_rx_distance=d0, posture=shape,
                                                         bend_radius=radius, object="none",
                                                         joint_units=False)))
     objects = ["none", *NON_METALS] + (["metal pipe"] if any(
         m.name == "pipe" for m in design.metal) else [])
     for name in objects:
         out.append(Experiment(f"object_{name.replace(' ', '_')}", group="objects",
-                              conditions=Conditions(distance=d0, posture="straight", object=name,
-                                                    joint_units=False)))
+                              conditions=Conditions(tx_rx_distance=d0, posture="straight",
+                                                    object=name, joint_units=False)))
     return out
 
 
@@ -127,7 +127,11 @@ _LEFT_OUT = {"water bottle": "; the water's permittivity (a stray capacitance on
                              "is outside the model"}
 
 #: The conditions that say what the model is; ``bend_radius`` belongs to the posture.
-_CONDITION_KEYS = ("distance", "posture", "object", "joint_units")
+_CONDITION_KEYS = ("tx_rx_distance", "posture", "object", "joint_units")
+
+#: Those conditions in words.
+_CONDITION_WORDS = {"tx_rx_distance": "TX-RX distance", "posture": "posture",
+                    "object": "object", "joint_units": "joint units"}
 
 
 def _words(name: str) -> str:
@@ -198,10 +202,10 @@ def _plan(design: Design, conditions, metal: bool, strict: bool) -> _Plan:
         notes.append("no measurement conditions are given: the model is the design as "
                      "written")
     elif len(given) < len(_CONDITION_KEYS):
-        missing = [k.replace("_", " ") for k in _CONDITION_KEYS if k not in given]
+        missing = [_CONDITION_WORDS[k] for k in _CONDITION_KEYS if k not in given]
         notes.append(f"the conditions do not give the {' or the '.join(missing)}: the "
                      "model takes the design's")
-    distance = design.tx_rx_distance if c.distance is None else float(c.distance)
+    distance = design.tx_rx_distance if c.tx_rx_distance is None else float(c.tx_rx_distance)
     posture = "straight" if c.posture is None else c.posture
     if posture not in POSTURES:
         raise InputError(f"`posture` must be one of {list(POSTURES)}; got {posture!r}.")
@@ -416,7 +420,7 @@ def write_synthetic(design: Design, directory, experiments=None,
     for e in progress_bar(experiments, "synthetic files", "file", enabled=progress):
         z = with_vna_noise(freq, synthetic_impedance(design, e, freq), noise, _seed(e.name))
         c = e.conditions
-        what = (f"distance {100 * c.distance:g} cm, posture {c.posture}"
+        what = (f"distance {100 * c.tx_rx_distance:g} cm, posture {c.posture}"
                 + (f" r = {100 * c.bend_radius:g} cm" if c.bend_radius else "")
                 + f", object {c.object}, joint units "
                 + ("present" if c.joint_units else "absent"))
