@@ -68,7 +68,7 @@ __all__ = ["FIT_PARAMETERS", "CalibrationFit", "fit_calibration", "calibrated_de
            "efficiency_at_design", "TargetFit", "fit_targets"]
 
 
-@dataclass(frozen=True, repr=False)
+@dataclass(frozen=True, repr=False, kw_only=True)
 class CalibrationFit(Display):
     """The fitted parameters, their errors, and the model before and after.
 
@@ -477,7 +477,7 @@ def calibrated_design(design: Design) -> tuple[Design, CalibrationFit | TargetFi
                                tx_rx_distance=distance), fit
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class MeasurementSetup:
     """A measurement file of a design with what it was measured on.
 
@@ -528,7 +528,8 @@ def measurement_setup(design: Design, path, ports=None, bare: bool = False
     if chosen is None:
         chosen = default_ports(design)[: measurement.network.nports]
     capacitors = False if bare else (sidecar.capacitors if sidecar is not None else True)
-    return MeasurementSetup(measurement, sidecar, tuple(chosen), capacitors)
+    return MeasurementSetup(measurement=measurement, sidecar=sidecar, ports=tuple(chosen),
+                            capacitors=capacitors)
 
 
 def measurement_model(design: Design, setup: MeasurementSetup, metal: bool = False,

@@ -154,7 +154,7 @@ def with_geometry(design: Design, values: dict, source: str | None = None) -> De
     return dataclasses.replace(design, calibration=calibration, **changes)
 
 
-@dataclass(frozen=True, repr=False)
+@dataclass(frozen=True, repr=False, kw_only=True)
 class TargetFit(Display):
     """The geometry fitted to a design's measured L, with the L before and after.
 
@@ -276,4 +276,5 @@ def fit_targets(design: Design, parameters=TARGET_PARAMETERS) -> TargetFit:
         targets[coil], before[coil] = target, coil_inductance(winding, f0)
         after[coil] = gap(pitch) + target
     fitted = with_geometry(design, values, "fitted to its measured L")
-    return TargetFit(fitted, values, initial, bounds, targets, before, after)
+    return TargetFit(design=fitted, values=values, initial=initial, bounds=bounds,
+                     targets=targets, model_before=before, model_after=after)
