@@ -67,7 +67,8 @@ def test_digest_is_stable_and_sees_kind_names_and_values():
      "at least 1"),
     (lambda: zipped({"tx.width": [0.02, 0.03], "tx_rx_distance": [0.01]}),
      "same number of values; got tx.width: 2, tx_rx_distance: 1"),
-    (lambda: Grid(("tx.width",), ([0.02],), "diagonal"), "`kind` must be one of"),
+    (lambda: Grid(names=("tx.width",), values=([0.02],), kind="diagonal"),
+     "`kind` must be one of"),
 ])
 def test_bad_grids_raise_input_error(build, match):
     with pytest.raises(InputError, match=match):
@@ -189,7 +190,7 @@ def test_read_sweep_old_and_new_name_of_one_output_is_an_error(tmp_path, kanada_
 
 def test_grids_and_sweep_files_take_the_old_name_distance_with_a_warning(tmp_path):
     new = cartesian({"tx.width": [0.02, 0.04], "tx_rx_distance": [0.01]})
-    for make in (cartesian, lambda p: Grid(tuple(p), tuple(p.values()))):
+    for make in (cartesian, lambda p: Grid(names=tuple(p), values=tuple(p.values()))):
         with pytest.warns(DeprecationWarning, match="the parameter `distance` is deprecated; "
                           "use `tx_rx_distance`") as caught:
             old = make({"tx.width": [0.02, 0.04], "distance": [0.01]})

@@ -65,7 +65,7 @@ __all__ = ["Grid", "cartesian", "zipped", "read_sweep", "KINDS"]
 KINDS = ("cartesian", "zipped")
 
 
-@dataclass(frozen=True, eq=False)
+@dataclass(frozen=True, eq=False, kw_only=True)
 class Grid:
     """The parameter values of a sweep.
 
@@ -238,7 +238,7 @@ def cartesian(parameters: dict) -> Grid:
         dimension, or a value repeated along one axis.
     """
     parameters = _check_mapping(parameters)
-    return Grid(tuple(parameters), tuple(parameters.values()), "cartesian")
+    return Grid(names=tuple(parameters), values=tuple(parameters.values()), kind="cartesian")
 
 
 def zipped(parameters: dict) -> Grid:
@@ -260,10 +260,10 @@ def zipped(parameters: dict) -> Grid:
         As :func:`cartesian`, or if the numbers of values differ.
     """
     parameters = _check_mapping(parameters)
-    return Grid(tuple(parameters), tuple(parameters.values()), "zipped")
+    return Grid(names=tuple(parameters), values=tuple(parameters.values()), kind="zipped")
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class _Values:
     """The schema of one ``[sweep.parameters]`` entry: quantities or a linspace."""
 
@@ -281,7 +281,7 @@ class _Values:
                                 type(err)) from err
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class _ParameterTable:
     """The ``[sweep.parameters]`` table: parameter names (checked) to values."""
 
@@ -371,7 +371,7 @@ def read_sweep(source) -> tuple[Path, Grid, tuple | None]:
             raise s.SchemaError(f"`sweep.parameters` of a zipped sweep (`sweep.kind`) must "
                                 f"all have the same number of values; got {lengths}.",
                                 ("sweep", "parameters"))
-        grid = Grid(tuple(params), tuple(params.values()), sweep["kind"])
+        grid = Grid(names=tuple(params), values=tuple(params.values()), kind=sweep["kind"])
         outputs = sweep["outputs"]
         if outputs is not None and len(set(outputs)) != len(outputs):
             raise s.SchemaError(f"`sweep.outputs` must name each output once; got {outputs}.",

@@ -47,7 +47,7 @@ __all__ = ["Parameter", "PARAMETERS", "UNIT_POSITION", "parameters_for", "parame
 UNIT_POSITION = "unit.<name>.position"
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class Parameter:
     """One sweepable number of a design.
 
@@ -93,7 +93,8 @@ class Parameter:
 
 
 def _winding(side: str, name: str, dimension: str, fields: tuple, what: str) -> Parameter:
-    return Parameter(f"{side}.{name}", dimension, side, fields, what)
+    return Parameter(name=f"{side}.{name}", dimension=dimension, part=side, fields=fields,
+                     description=what)
 
 
 #: The parameters every design has, by name.
@@ -110,18 +111,22 @@ PARAMETERS: dict[str, Parameter] = {p.name: p for p in (
     _winding("rx", "turns", "dimensionless", ("turns",), "RX number of turns [1]"),
     _winding("rx", "pitch", "length", ("pitch",), "RX turn-to-turn pitch [m]"),
     _winding("rx", "wire_radius", "length", ("wire_radius",), "RX conductor radius [m]"),
-    Parameter("tx_rx_distance", "length", "tx_rx_distance", (),
-              "TX to RX distance, centreline to centreline [m]"),
-    Parameter("frequency", "frequency", "frequency", (), "operating frequency [Hz]"),
-    Parameter("power.supply_voltage", "voltage", "power", ("supply_voltage",),
-              "DC supply voltage of the amplifier [V] (designs with a power chain)"),
-    Parameter("tuning.tx_capacitance", "capacitance", "tuning", ("tx_capacitance",),
-              "TX tuning capacitance [F] (fixed instead of resonant)"),
-    Parameter("tuning.rx_capacitance", "capacitance", "tuning", ("rx_capacitance",),
-              "RX tuning capacitance of every unit [F] (fixed instead of resonant)"),
-    Parameter("units.count", "dimensionless", "count", (),
-              "number of joint units N [1]: the last (fixed) unit kept, the N - 1 others "
-              "evenly placed at k L / N as the paper starts them"),
+    Parameter(name="tx_rx_distance", dimension="length", part="tx_rx_distance", fields=(),
+              description="TX to RX distance, centreline to centreline [m]"),
+    Parameter(name="frequency", dimension="frequency", part="frequency", fields=(),
+              description="operating frequency [Hz]"),
+    Parameter(name="power.supply_voltage", dimension="voltage", part="power",
+              fields=("supply_voltage",),
+              description="DC supply voltage of the amplifier [V] (designs with a power chain)"),
+    Parameter(name="tuning.tx_capacitance", dimension="capacitance", part="tuning",
+              fields=("tx_capacitance",),
+              description="TX tuning capacitance [F] (fixed instead of resonant)"),
+    Parameter(name="tuning.rx_capacitance", dimension="capacitance", part="tuning",
+              fields=("rx_capacitance",),
+              description="RX tuning capacitance of every unit [F] (fixed instead of resonant)"),
+    Parameter(name="units.count", dimension="dimensionless", part="count", fields=(),
+              description="number of joint units N [1]: the last (fixed) unit kept, the N - 1 "
+              "others evenly placed at k L / N as the paper starts them"),
 )}
 
 
@@ -209,8 +214,9 @@ def parameters_for(design: Design) -> dict[str, Parameter]:
     out = dict(PARAMETERS)
     for i, unit in enumerate(design.units):
         name = f"unit.{unit.name}.position"
-        out[name] = Parameter(name, "length", "units", (i,),
-                              f"arc length from the head to the RX of {unit.name!r} [m]")
+        out[name] = Parameter(name=name, dimension="length", part="units", fields=(i,),
+                              description="arc length from the head to the RX of "
+                              f"{unit.name!r} [m]")
     return out
 
 
