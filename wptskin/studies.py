@@ -208,7 +208,7 @@ def experiment_rows(design: Design, group: str) -> list[dict]:
         z = port_impedance(experiment_link(design, e), f0, ports)
         eta = float(two_port(f0, z).efficiency[0])
         c = e.conditions
-        rows.append({"file": e.name, "synthetic": False, "distance": c.tx_rx_distance,
+        rows.append({"file": e.name, "synthetic": False, "tx_rx_distance": c.tx_rx_distance,
                      "posture": c.posture, "bend_radius": c.bend_radius or math.nan,
                      "object": c.object, "joint_units": c.joint_units, "efficiency": eta,
                      "efficiency_error": math.nan})

@@ -64,7 +64,7 @@ def test_rows_carry_tags_and_values(rows):
 def test_experiment_groups(rows):
     groups = experiment_groups(rows)
     assert set(groups) == {"distance", "bending", "objects"}
-    distances = sorted({r["distance"] for r in groups["distance"]})
+    distances = sorted({r["tx_rx_distance"] for r in groups["distance"]})
     assert distances == [0.005, 0.01, 0.015, 0.02]
     bending = groups["bending"]
     straight = [r for r in bending if r["posture"] == "straight"]
@@ -81,7 +81,7 @@ def test_experiment_groups(rows):
 def test_untagged_file_and_no_groups(real):
     (item,) = ingest([real])
     (row,) = summary_rows([item])
-    assert item.sidecar.path is None and math.isnan(row["distance"])
+    assert item.sidecar.path is None and math.isnan(row["tx_rx_distance"])
     assert row["posture"] is None and not row["synthetic"]
     # the real pair (manifest: |k| ~ 0.022 at 6.78 MHz). Only its RX has a series
     # resonance anywhere in 1-15 MHz, so only port 2's capacitor is fitted out (as
@@ -129,7 +129,7 @@ def test_cli_writes_tidy_tables_and_figures(tmp_path, capsys, synthetic):
     with open(tmp_path / "measurements.csv", newline="") as handle:
         table = list(csv.DictReader(handle))
     assert len(table) == len(files)
-    assert {"distance_m", "efficiency", "l2_H", "load_real_ohm"} <= set(table[0])
+    assert {"tx_rx_distance_m", "efficiency", "l2_H", "load_real_ohm"} <= set(table[0])
     assert float(table[0]["efficiency"]) == pytest.approx(
         summary_rows(ingest([files[0]]))[0]["efficiency"], rel=1e-15, abs=0)
     with open(tmp_path / "spectra.csv", newline="") as handle:

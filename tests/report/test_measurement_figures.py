@@ -52,14 +52,14 @@ def test_overlay_one_port():
 
 
 def row(**kw):
-    base = {"file": "x.s2p", "synthetic": False, "distance": 0.01, "posture": "straight",
+    base = {"file": "x.s2p", "synthetic": False, "tx_rx_distance": 0.01, "posture": "straight",
             "bend_radius": math.nan, "object": "none", "joint_units": False,
             "efficiency": 0.7, "efficiency_error": 0.002}
     return {**base, **kw}
 
 
 def test_experiment_figures():
-    rows = [row(distance=d, efficiency=0.8 - 5 * d, joint_units=u)
+    rows = [row(tx_rx_distance=d, efficiency=0.8 - 5 * d, joint_units=u)
             for d in (0.005, 0.01, 0.02) for u in (False, True)]
     fig = experiment_figure("distance", rows)
     ax = fig.axes[0]
@@ -119,7 +119,7 @@ def test_measurement_figures_draw_into_the_axes_or_figure_given(assert_same_draw
         assert overlay_figure(F, z, models, "t", 6.78e6, fig=first) is first
         assert not second.axes
         assert_same_drawing(overlay_figure(F, z, models, "t", 6.78e6), first)
-    rows = [row(distance=d, efficiency=0.8 - 5 * d, joint_units=u)
+    rows = [row(tx_rx_distance=d, efficiency=0.8 - 5 * d, joint_units=u)
             for d in (0.005, 0.01, 0.02) for u in (False, True)]
     rows += [row(object=name, efficiency=e) for name, e in (("pipe", 0.6), ("motor", 0.5))]
     for group in ("distance", "objects"):

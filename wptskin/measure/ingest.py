@@ -218,7 +218,7 @@ def _capacitances(sidecar: Sidecar, n: int, override, path: str) -> tuple:
 
 #: Columns of :func:`summary_rows`, with their units ("" for none, None for text).
 SUMMARY_COLUMNS = {
-    "file": None, "synthetic": None, "ports": None, "distance": "m", "posture": None,
+    "file": None, "synthetic": None, "ports": None, "tx_rx_distance": "m", "posture": None,
     "bend_radius": "m", "object": None, "joint_units": None, "frequency": "Hz",
     "l1": "H", "l2": "H", "c1": "F", "c2": "F", "l1_note": None, "l2_note": None,
     "r1": "ohm", "r2": "ohm", "k": "", "k_error": "", "q1": "",
@@ -259,7 +259,7 @@ def summary_rows(files) -> list[dict]:
         get, err = values.get, errors.get
         row = {"file": item.path, "synthetic": item.sidecar.synthetic,
                "ports": " / ".join(item.sidecar.ports) if item.sidecar.ports else None,
-               "distance": _real(c.tx_rx_distance), "posture": c.posture,
+               "tx_rx_distance": _real(c.tx_rx_distance), "posture": c.posture,
                "bend_radius": _real(c.bend_radius), "object": c.object,
                "joint_units": c.joint_units, "frequency": _real(pt and pt.frequency),
                "points": res.frequency.size}
@@ -345,8 +345,8 @@ def experiment_groups(rows) -> dict[str, list[dict]]:
     two = [r for r in rows if not math.isnan(r["efficiency"])]
     groups = {}
     distance = [r for r in two if _straight(r) and _plain(r) and not math.isnan(
-        r["distance"])]
-    if len({r["distance"] for r in distance}) >= 2:
+        r["tx_rx_distance"])]
+    if len({r["tx_rx_distance"] for r in distance}) >= 2:
         groups["distance"] = distance
     bent = [r for r in two if _plain(r) and r["posture"] in ("C", "S")]
     if bent:
@@ -360,6 +360,6 @@ def experiment_groups(rows) -> dict[str, list[dict]]:
 
 def _references(rows, cases, is_reference) -> list[dict]:
     """Reference rows (``is_reference``) at the cases' distance and joint units, then cases."""
-    keys = {(r["distance"], r["joint_units"]) for r in cases}
-    return [r for r in rows if is_reference(r) and (r["distance"], r["joint_units"]) in keys
+    keys = {(r["tx_rx_distance"], r["joint_units"]) for r in cases}
+    return [r for r in rows if is_reference(r) and (r["tx_rx_distance"], r["joint_units"]) in keys
             ] + cases

@@ -201,10 +201,10 @@ def experiment_figure(group: str, rows: list[dict], title: str = "",
     if group == "distance":
         for state, marker in ((False, "o"), (True, "s"), (None, "^")):
             sel = sorted((r for r in rows if r["joint_units"] is state),
-                         key=lambda r: r["distance"])
+                         key=lambda r: r["tx_rx_distance"])
             if not sel:
                 continue
-            d = np.array([100 * r["distance"] for r in sel])
+            d = np.array([100 * r["tx_rx_distance"] for r in sel])
             eta, err = _percent(sel), _errors(sel)
             line = ax.errorbar(d, eta, yerr=err, fmt=marker, ms=5, capsize=2, mfc="none",
                                label=_units_label(state))

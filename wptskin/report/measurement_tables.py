@@ -2,10 +2,10 @@
 
 Examples
 --------
->>> rows = [{"file": "a.s2p", "distance": 0.01, "joint_units": False, "efficiency": 0.6,
+>>> rows = [{"file": "a.s2p", "tx_rx_distance": 0.01, "joint_units": False, "efficiency": 0.6,
 ...          "efficiency_error": 0.001, "posture": "straight", "bend_radius": float("nan"),
 ...          "object": "none", "synthetic": False},
-...         {"file": "b.s2p", "distance": 0.02, "joint_units": False, "efficiency": 0.4,
+...         {"file": "b.s2p", "tx_rx_distance": 0.02, "joint_units": False, "efficiency": 0.4,
 ...          "efficiency_error": 0.001, "posture": "straight", "bend_radius": float("nan"),
 ...          "object": "none", "synthetic": False}]
 >>> print(experiment_table("distance", rows).to_text())
@@ -68,7 +68,7 @@ def file_lines(rows) -> str:
 
     Examples
     --------
-    >>> row = {"file": "pair.s2p", "synthetic": False, "distance": float("nan"),
+    >>> row = {"file": "pair.s2p", "synthetic": False, "tx_rx_distance": float("nan"),
     ...        "posture": None, "object": None, "joint_units": None, "frequency": 6.78e6,
     ...        "l1": 3.633e-6, "l2": 6.014e-6, "c1": float("nan"), "c2": 91.45e-12,
     ...        "l1_note": "effective L = Im Z / omega (no capacitor fitted)",
@@ -91,7 +91,7 @@ def file_lines(rows) -> str:
     for r in rows:
         tags = [t for t in (
             "synthetic" if r["synthetic"] else "",
-            "" if math.isnan(r["distance"]) else f"d {100 * r['distance']:g} cm",
+            "" if math.isnan(r["tx_rx_distance"]) else f"d {100 * r['tx_rx_distance']:g} cm",
             "" if r["posture"] in (None, "straight") else
             f"{r['posture']} {100 * r['bend_radius']:g} cm",
             "" if r["object"] in (None, "none") else r["object"],
@@ -139,14 +139,14 @@ def experiment_table(group: str, rows) -> Table:
     if any(r["synthetic"] for r in rows):
         title += " (SYNTHETIC DATA)"
     if group == "distance":
-        distances = sorted({r["distance"] for r in rows})
+        distances = sorted({r["tx_rx_distance"] for r in rows})
         out = []
         for state, label in ((False, "without joint units"), (True, "with joint units"),
                              (None, "untagged")):
             sel = [r for r in rows if r["joint_units"] is state]
             if sel:
                 out.append(Row(label, unit="percent", values=tuple(
-                    _mean([r for r in sel if r["distance"] == d]) for d in distances)))
+                    _mean([r for r in sel if r["tx_rx_distance"] == d]) for d in distances)))
         return Table(title, columns=tuple(f"{100 * d:g} cm" for d in distances), rows=tuple(out))
     if group == "bending":
         radii = sorted({r["bend_radius"] for r in rows if r["posture"] in ("C", "S")})

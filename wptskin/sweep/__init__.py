@@ -4,7 +4,7 @@ Typical use::
 
     from wptskin.sweep import cartesian, run_sweep, save_sweep
     ds = run_sweep("coil_designs/kanada2025.toml",
-                   cartesian({"tx.width": ["2 cm", "4 cm"], "distance": ["1 cm", "2 cm"]}),
+                   cartesian({"tx.width": ["2 cm", "4 cm"], "tx_rx_distance": ["1 cm", "2 cm"]}),
                    checkpoint="sweep.ckpt")
     ds.joint_loop.sel({"tx.width": 0.04})
     save_sweep(ds, "sweep.nc")
