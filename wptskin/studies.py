@@ -61,10 +61,12 @@ DEFAULT_ALPHA0 = 0.7
 #: Fig. 8b).
 PAPER_OBSTACLE_SPEED = 0.0076
 
-#: The obstacle-aided sequence that ``wptskin posture --gait obstacle`` and ``wptskin
-#: budget --gait obstacle`` run, as the keyword arguments of
-#: :func:`wptskin.link.bending.obstacle_series` and :func:`~wptskin.link.bending.
-#: obstacle_postures` (read-only; ``{**PAPER_OBSTACLE, "duration": 60.0}`` changes one):
+#: The paper's obstacle-aided sequence, as keyword arguments of the obstacle functions.
+#:
+#: ``wptskin posture --gait obstacle`` and ``wptskin budget --gait obstacle`` run it
+#: through :func:`wptskin.link.bending.obstacle_series` and
+#: :func:`~wptskin.link.bending.obstacle_postures`; it is read-only
+#: (``{**PAPER_OBSTACLE, "duration": 60.0}`` changes one item):
 #:
 #: - ``angles``: theta_i of the segments at the start [rad], the middle one bent by
 #:   1.2 rad (ASSUMED: the paper's Fig. 8b shows one bent section, no angle);
