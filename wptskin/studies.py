@@ -47,7 +47,8 @@ from wptskin.measure.synthetic import NON_METALS, Experiment, experiment_link, e
 
 __all__ = ["STUDIES", "width_values", "distance_values", "bending_values", "width",
            "experiments", "experiment_rows", "bending_rows", "fitting", "gait", "power",
-           "obstacle", "DEFAULT_ALPHA0", "PAPER_OBSTACLE_SPEED", "PAPER_OBSTACLE"]
+           "obstacle", "DEFAULT_ALPHA0", "PAPER_OBSTACLE_SPEED", "PAPER_OBSTACLE",
+           "PAPER_EXPERIMENTS"]
 
 # ---- the paper's constants ---------------------------------------------------------------
 # A. Kanada et al., "Joint-repositionable Inner-wireless Planar Snake Robot", IEEE RA-L 2025.
@@ -78,6 +79,14 @@ PAPER_OBSTACLE_SPEED = 0.0076
 PAPER_OBSTACLE = MappingProxyType({"angles": (0.0, 1.2, 0.0), "held": (1, 2),
                                    "speed": PAPER_OBSTACLE_SPEED, "duration": 30.0,
                                    "dt": 2.0})
+
+#: The paper's VNA experiments, as keyword arguments of
+#: :func:`wptskin.measure.synthetic.paper_experiments` (``wptskin synthesize``): the
+#: TX-RX distances 0.5-2.0 cm in 0.5 cm steps (Fig. 6a) and the radii 3, 6 and 9 cm of
+#: the C and S postures (Fig. 6b) [m]; the design's own ranges are in its
+#: ``[studies]`` tables (:func:`distance_values`, :func:`bending_values`).
+PAPER_EXPERIMENTS = MappingProxyType({"distances": (0.005, 0.010, 0.015, 0.020),
+                                      "bend_radii": (0.03, 0.06, 0.09)})
 
 
 def _mm(x: float) -> float:

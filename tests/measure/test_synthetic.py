@@ -18,6 +18,7 @@ from wptskin.measure.synthetic import (
     synthetic_impedance,
     write_synthetic,
 )
+from wptskin.studies import PAPER_EXPERIMENTS
 
 F0 = np.array([6.78e6])
 
@@ -40,7 +41,7 @@ def design(metal_path):
 
 
 def test_the_papers_experiments(design, kanada):
-    ex = paper_experiments(design)
+    ex = paper_experiments(design, **PAPER_EXPERIMENTS)
     groups = [e.group for e in ex]
     assert (groups.count("distance"), groups.count("bending"), groups.count("objects")) == (
         8, 7, 4)
@@ -48,10 +49,15 @@ def test_the_papers_experiments(design, kanada):
         0.005, 0.005, 0.01, 0.01, 0.015, 0.015, 0.02, 0.02]
     assert [e.conditions.object for e in ex if e.group == "objects"] == [
         "none", "wood", "water bottle", "metal pipe"]
-    plain = paper_experiments(dataclasses.replace(kanada, metal=()))
+    plain = paper_experiments(dataclasses.replace(kanada, metal=()), **PAPER_EXPERIMENTS)
     # no metal: no units, no pipe
     assert len(plain) == 4 + 7 + 3
     assert experiment_ports(design) == ("drive", "unit 1")
+    # the series are arguments: another design's distances and radii
+    other = paper_experiments(design, distances=(0.012,), bend_radii=(0.05,))
+    assert [e.name for e in other if e.group != "objects"] == [
+        "distance_1.2cm", "distance_1.2cm_units", "bending_straight", "bending_C_5cm",
+        "bending_S_5cm"]
 
 
 def test_experiment_links(design):
@@ -117,7 +123,7 @@ def test_shipped_files_are_labelled_and_current(metal_path, synthetic):
 
 @pytest.mark.parametrize("name", ["bending_C_3cm", "object_none"])
 def test_shipped_files_are_reproduced(design, tmp_path, name, synthetic):
-    exp = next(e for e in paper_experiments(design) if e.name == name)
+    exp = next(e for e in paper_experiments(design, **PAPER_EXPERIMENTS) if e.name == name)
     (path,) = write_synthetic(design, tmp_path, [exp], progress=False)
     fresh, shipped = read_touchstone(path), read_touchstone(synthetic / f"{name}.s2p")
     # the same seed and model: equal to the digits written (MA, 16 significant)
@@ -129,7 +135,8 @@ def test_shipped_files_are_reproduced(design, tmp_path, name, synthetic):
 
 
 def test_never_overwrites(design, tmp_path):
-    exp = [e for e in paper_experiments(design) if e.name == "bending_S_9cm"]
+    exp = [e for e in paper_experiments(design, **PAPER_EXPERIMENTS)
+           if e.name == "bending_S_9cm"]
     write_synthetic(design, tmp_path, exp, progress=False)
     before = (tmp_path / "bending_S_9cm.s2p").read_bytes()
     with pytest.raises(InputError, match="never overwritten"):

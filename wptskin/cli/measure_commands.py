@@ -145,9 +145,10 @@ def run_synthesize(args) -> dict:
     """``wptskin synthesize``: synthetic Touchstone files of the paper's experiments."""
     from wptskin.iotools import read_design
     from wptskin.measure.synthetic import SYNTHETIC_NOISE, paper_experiments, write_synthetic
+    from wptskin.studies import PAPER_EXPERIMENTS
 
     design = read_design(args.design)
-    experiments = [e for e in paper_experiments(design)
+    experiments = [e for e in paper_experiments(design, **PAPER_EXPERIMENTS)
                    if args.experiment is None or e.group in args.experiment]
     noise = SYNTHETIC_NOISE if args.noise is None else args.noise
     written = write_synthetic(design, args.output, experiments, noise=noise,

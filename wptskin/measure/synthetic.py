@@ -81,16 +81,33 @@ class Experiment:
     conditions: Conditions = field(default_factory=Conditions)
 
 
-def paper_experiments(design: Design) -> list[Experiment]:
+def paper_experiments(design: Design, *, distances, bend_radii) -> list[Experiment]:
     """The paper's three experiments (Fig. 6a-c) for a design.
 
-    The distance series (0.5-2.0 cm) is given with and without joint units when the
-    design has ``under_units`` metal; the object series has a metal pipe when the design
-    has a ``[[metal]]`` named "pipe". Bending and objects are without the motors.
+    The paper's values are :data:`wptskin.studies.PAPER_EXPERIMENTS`
+    (``paper_experiments(design, **PAPER_EXPERIMENTS)``).
+
+    Parameters
+    ----------
+    design : Design
+        The design.
+    distances : sequence of float
+        The TX-RX distances of the distance series [m], each with and without joint
+        units when the design has ``under_units`` metal.
+    bend_radii : sequence of float
+        The radii of the C and S postures of the bending series [m] (with the straight
+        body, at the design's distance).
+
+    Returns
+    -------
+    list of Experiment
+        The distance series, the bending series, and the object series (none, the
+        non-metals, and a metal pipe when the design has a ``[[metal]]`` named "pipe"),
+        bending and objects without the motors.
     """
     motors = any(m.under_units for m in design.metal)
     out = []
-    for d in (0.005, 0.010, 0.015, 0.020):
+    for d in distances:
         for units in ((False, True) if motors else (False,)):
             out.append(Experiment(f"distance_{100 * d:.1f}cm{'_units' if units else ''}",
                                   group="distance",
@@ -101,7 +118,7 @@ def paper_experiments(design: Design) -> list[Experiment]:
                           conditions=Conditions(tx_rx_distance=d0, posture="straight",
                                                 object="none", joint_units=False)))
     for shape in ("C", "S"):
-        for radius in (0.03, 0.06, 0.09):
+        for radius in bend_radii:
             out.append(Experiment(f"bending_{shape}_{100 * radius:.0f}cm", group="bending",
                                   conditions=Conditions(tx_rx_distance=d0, posture=shape,
                                                         bend_radius=radius, object="none",
@@ -379,7 +396,7 @@ def _seed(name: str) -> int:
     return int.from_bytes(hashlib.sha256(name.encode()).digest()[:4], "little")
 
 
-def write_synthetic(design: Design, directory, experiments=None,
+def write_synthetic(design: Design, directory, experiments,
                     frequency=SYNTHETIC_FREQUENCIES, noise: float = SYNTHETIC_NOISE,
                     progress: bool = True) -> list[Path]:
     """Write each experiment as ``NAME.s2p`` with a sidecar ``NAME.toml``.
@@ -391,8 +408,9 @@ def write_synthetic(design: Design, directory, experiments=None,
     directory : path-like
         Where to write; existing files of the same names are an error (nothing is
         overwritten).
-    experiments : sequence of Experiment, optional
-        Default: :func:`paper_experiments`.
+    experiments : sequence of Experiment
+        The cases (the paper's: :func:`paper_experiments` with
+        :data:`wptskin.studies.PAPER_EXPERIMENTS`).
     frequency : array_like, optional
         Frequencies [Hz] (default :data:`SYNTHETIC_FREQUENCIES`).
     noise : float, optional
@@ -407,7 +425,7 @@ def write_synthetic(design: Design, directory, experiments=None,
     """
     from wptskin.runtime.progress import progress as progress_bar
 
-    experiments = paper_experiments(design) if experiments is None else list(experiments)
+    experiments = list(experiments)
     directory = Path(directory)
     for e in experiments:
         for suffix in (".s2p", ".toml"):
