@@ -188,8 +188,7 @@ def inductance_table(params: CoilParameters, design: Design) -> Table:
     notes = (Row("file", unit=None, values=(design.source or "",)),
              Row("frequency", unit="MHz", values=(params.frequency,)),
              Row("TX-RX distance", unit="mm", values=(design.tx_rx_distance,)),
-             *(Row("calibrated", unit=None, values=(note,))
-               for note in params.calibration_notes))
+             *(Row("calibrated", unit=None, values=(note,)) for note in params.calibration_notes))
     return Table(f"{design.name}: inductance and resistance", columns=params.names,
                  rows=tuple(rows), notes=notes)
 
@@ -227,8 +226,7 @@ def link_table(summary: LinkSummary, design: Design) -> Table:
         rows.insert(3, Row("max efficiency alone via drive loop (pair_loop)", unit="percent",
                            values=tuple(summary.pair_loop)))
     if summary.load_efficiency is not None:
-        rows.append(Row("power share at load", unit="percent",
-                        values=tuple(summary.load_split)))
+        rows.append(Row("power share at load", unit="percent", values=tuple(summary.load_split)))
     caps = summary.capacitances
     notes = [Row("file", unit=None, values=(design.source or "",)),
              Row("measures", unit=None,
@@ -245,18 +243,15 @@ def link_table(summary: LinkSummary, design: Design) -> Table:
     if summary.load_efficiency is not None:
         notes += [Row("load resistance", unit="ohm", values=(design.load_resistance,)),
                   Row("efficiency at load", unit="percent", values=(summary.load_efficiency,)),
-                  Row("TX input R at load", unit="ohm",
-                      values=(summary.input_impedance.real,)),
-                  Row("TX input X at load", unit="ohm",
-                      values=(summary.input_impedance.imag,))]
+                  Row("TX input R at load", unit="ohm", values=(summary.input_impedance.real,)),
+                  Row("TX input X at load", unit="ohm", values=(summary.input_impedance.imag,))]
     if summary.rounding_cost is not None:
         notes.append(Row(f"{design.tuning.e_series} capacitors cost in efficiency points",
                          unit=POINTS, values=(summary.rounding_cost,)))
     band = summary.band
     if band is None:
-        notes.append(Row("band check", unit=None,
-                         values=("none: the frequency is in no ISM band and the design names "
-                                 "no band",)))
+        notes.append(Row("band check", unit=None, values=("none: the frequency is in no ISM "
+                                                          "band and the design names no band",)))
     else:
         low, high = summary.band_frequency[0], summary.band_frequency[-1]
         notes += [Row(f"band {low / 1e6:.6g}-{high / 1e6:.6g} MHz: worst efficiency",
@@ -267,8 +262,7 @@ def link_table(summary: LinkSummary, design: Design) -> Table:
     for kind in ("series", "parallel", "across_coil"):
         for name, c in zip(p.names, caps[kind], strict=True):
             if c > 0:
-                notes.append(Row(f"C {kind.replace('_', ' ')} {name}", unit="pF",
-                                 values=(c,)))
+                notes.append(Row(f"C {kind.replace('_', ' ')} {name}", unit="pF", values=(c,)))
     notes += [Row("calibrated", unit=None, values=(note,)) for note in p.calibration_notes]
     rx_names = tuple(n for n in p.names if n.startswith("RX "))
     return Table(f"{design.name}: link at {p.frequency / 1e6:g} MHz", columns=rx_names,
@@ -391,8 +385,7 @@ def study_table(names, results, design: Design, title: str) -> Table:
             Row("L TX change", unit="percent",
                 values=tuple(r.tx_inductance / ref.tx_inductance - 1 for r in results))]
     for i, unit in enumerate(design.units):
-        rows.append(Row(f"k {unit.name}", unit="",
-                        values=tuple(r.coupling[i] for r in results)))
+        rows.append(Row(f"k {unit.name}", unit="", values=tuple(r.coupling[i] for r in results)))
     loop = "loop" if design.drive_loop else "direct"
     for i, unit in enumerate(design.units):
         rows.append(Row(f"max efficiency {unit.name} alone (pair_{loop})", unit="percent",
@@ -406,8 +399,7 @@ def study_table(names, results, design: Design, title: str) -> Table:
         rows.append(Row("efficiency with straight-body tuning", unit="percent",
                         values=tuple(r.fixed_efficiency for r in results)))
         rows.append(Row("lost to fixed tuning", unit=POINTS,
-                        values=tuple(r.joint_as_driven - r.fixed_efficiency
-                                     for r in results)))
+                        values=tuple(r.joint_as_driven - r.fixed_efficiency for r in results)))
     measures = (f"each unit alone: pair_{loop} (matched); all RX: joint_{loop} (matched); "
                 + ("lowest RX alone: pair_direct; " if design.drive_loop else "")
                 + f"straight-body tuning: joint_{loop} with the straight body's capacitors "
@@ -440,8 +432,7 @@ def width_table(study, design: Design) -> Table:
     """
     points = study.points
     metal = ", ".join(study.metal)
-    rows = [Row("max efficiency", unit="percent",
-                values=tuple(p.efficiency for p in points))]
+    rows = [Row("max efficiency", unit="percent", values=tuple(p.efficiency for p in points))]
     if study.metal:
         rows += [Row(f"with {metal}", unit="percent",
                      values=tuple(p.efficiency_with_metal for p in points)),
@@ -449,8 +440,7 @@ def width_table(study, design: Design) -> Table:
                      values=tuple(p.efficiency - p.efficiency_with_metal for p in points))]
     if study.loop_rule is not None:
         rows += [Row("drive loop side", unit="cm", values=tuple(p.loop_side for p in points)),
-                 Row("k drive loop to TX", unit="",
-                     values=tuple(p.loop_coupling for p in points))]
+                 Row("k drive loop to TX", unit="", values=tuple(p.loop_coupling for p in points))]
     best = study.best()
     notes = [Row("measure", unit=None,
                  values=(f"{study.measure}: {study.measure.description}",))]
@@ -489,13 +479,11 @@ def metal_table(effects, design: Design) -> Table:
     for i, name in enumerate(coils[:1 + len(design.units)]):
         rows.append(Row(f"L {name} change", unit="percent",
                         values=tuple(e.inductance[i] / ref.inductance[i] - 1 for e in effects)))
-        rows.append(Row(f"R {name}", unit="ohm",
-                        values=tuple(e.resistance[i] for e in effects)))
+        rows.append(Row(f"R {name}", unit="ohm", values=tuple(e.resistance[i] for e in effects)))
         rows.append(Row(f"resonance shift {name}", unit="kHz",
                         values=tuple(e.resonance_shift[i] for e in effects)))
     for i, unit in enumerate(design.units):
-        rows.append(Row(f"k {unit.name}", unit="",
-                        values=tuple(e.coupling[i] for e in effects)))
+        rows.append(Row(f"k {unit.name}", unit="", values=tuple(e.coupling[i] for e in effects)))
     loop = "loop" if design.drive_loop else "direct"
     rows.append(Row(f"max efficiency all RX (joint_{loop})", unit="percent",
                     values=tuple(e.joint_as_driven for e in effects)))
