@@ -173,3 +173,16 @@ def test_the_obstacle_study_runs_the_papers_sequence_with_changes(kanada):
     np.testing.assert_allclose(sequence.joints[1, 1:3] - sequence.joints[0, 1:3],
                                [2.0 * 0.0076] * 2, rtol=1e-12)
     assert len(results) == 3 and all(0.5 < r.joint_as_driven < 1 for r in results)
+
+
+def test_the_papers_fitting_study_is_what_the_shipped_design_asks(kanada):
+    """PAPER_FITTING and kanada2025.toml's [studies.fitting] and body give one study."""
+    from wptskin.posture import fitting_study
+
+    few = {"draws": 3}
+    design = dataclasses.replace(kanada, studies={**kanada.studies, "fitting": StudyOptions(
+        settings={**kanada.study("fitting").settings, **few})})
+    from_design = studies.fitting(design)
+    paper = fitting_study(**{**studies.PAPER_FITTING, "n_draws": 3})
+    np.testing.assert_array_equal(from_design.random_rmse, paper.random_rmse)
+    np.testing.assert_array_equal(from_design.equal_rmse, paper.equal_rmse)

@@ -48,7 +48,7 @@ from wptskin.measure.synthetic import NON_METALS, Experiment, experiment_link, e
 __all__ = ["STUDIES", "width_values", "distance_values", "bending_values", "width",
            "experiments", "experiment_rows", "bending_rows", "fitting", "gait", "power",
            "obstacle", "DEFAULT_ALPHA0", "PAPER_OBSTACLE_SPEED", "PAPER_OBSTACLE",
-           "PAPER_EXPERIMENTS"]
+           "PAPER_EXPERIMENTS", "PAPER_FITTING"]
 
 # ---- the paper's constants ---------------------------------------------------------------
 # A. Kanada et al., "Joint-repositionable Inner-wireless Planar Snake Robot", IEEE RA-L 2025.
@@ -79,6 +79,15 @@ PAPER_OBSTACLE_SPEED = 0.0076
 PAPER_OBSTACLE = MappingProxyType({"angles": (0.0, 1.2, 0.0), "held": (1, 2),
                                    "speed": PAPER_OBSTACLE_SPEED, "duration": 30.0,
                                    "dt": 2.0})
+
+#: The paper's fitting study of the arc model on a serpenoid (Fig. 5, section
+#: "Simulation-based Accuracy of Serpentine Locomotion"), as keyword arguments of
+#: :func:`wptskin.posture.fitting_study`: L_all = 60 cm, l = 15 cm, alpha_0 = 0.7 rad,
+#: N = 2..5 arcs, 1000 random segment sets, none shorter than the 2 cm joint spacing.
+#: :func:`fitting` takes them from a design (its body, its units, ``[studies.fitting]``).
+PAPER_FITTING = MappingProxyType({"total_length": 0.6, "quarter_length": 0.15,
+                                  "alpha0": DEFAULT_ALPHA0, "segment_counts": (2, 3, 4, 5),
+                                  "n_draws": 1000, "min_length": 0.02})
 
 #: The paper's VNA experiments, as keyword arguments of
 #: :func:`wptskin.measure.synthetic.paper_experiments` (``wptskin synthesize``): the
@@ -256,7 +265,8 @@ def fitting(design: Design):
                          quarter_length=options.setting("quarter_length",
                                                         design.body_length / 4),
                          alpha0=options.setting("alpha0", DEFAULT_ALPHA0),
-                         segment_counts=counts, n_draws=options.setting("draws", 1000),
+                         segment_counts=counts,
+                         n_draws=options.setting("draws", PAPER_FITTING["n_draws"]),
                          min_length=design.body_length / 30)
 
 

@@ -21,6 +21,9 @@ from wptskin.posture import (
 )
 
 L_ALL, L_Q, ALPHA0 = 0.6, 0.15, 0.7   # the paper's study
+#: The rest of the paper's fitting study (wptskin.studies.PAPER_FITTING but for the draws).
+PAPER = dict(total_length=L_ALL, quarter_length=L_Q, alpha0=ALPHA0, segment_counts=(2, 3, 4, 5),
+             min_length=0.02)
 
 
 def random_lengths(rng, n, total=L_ALL):
@@ -174,7 +177,7 @@ def test_equal_segment_rmse_reproduces_the_documented_table():
 
 @pytest.fixture(scope="module")
 def study():
-    return fitting_study(n_draws=40, n_phases=8, n_points=151, seed=3)
+    return fitting_study(**PAPER, n_draws=40, n_phases=8, n_points=151, seed=3)
 
 
 def test_fitting_study_qualitative_results(study):
@@ -199,8 +202,7 @@ def test_fitting_study_draws(study):
         np.testing.assert_allclose(lengths.sum(axis=1), L_ALL, rtol=1e-14)
         assert lengths.min() >= 0.02 - 1e-15
         assert lengths.max() <= 0.58 + 1e-15
-    again = fitting_study(segment_counts=(2, 3, 4, 5), n_draws=40, n_phases=8,
-                          n_points=151, seed=3)
+    again = fitting_study(**PAPER, n_draws=40, n_phases=8, n_points=151, seed=3)
     np.testing.assert_array_equal(again.random_rmse, study.random_rmse)
     assert study.random_rmse.shape == (4, 40, 8)
 
@@ -213,8 +215,10 @@ def test_fitting_study_draws(study):
     (lambda: segment_angles(0, [0.3], ALPHA0, 0.0, 1), r"`quarter_length` must be a pos"),
     (lambda: segment_angles(0, [0.3], np.nan, L_Q, 1), r"`alpha0` must be a finite number"),
     (lambda: serpenoid_points(0, [-0.1], ALPHA0, L_Q, 1), r"`s` must be non-negative"),
-    (lambda: fitting_study(min_length=0.2), r"`min_length` must be below total_length / N"),
-    (lambda: fitting_study(segment_counts=()), r"`segment_counts` must hold at least one"),
+    (lambda: fitting_study(**{**PAPER, "min_length": 0.2}, n_draws=4),
+     r"`min_length` must be below total_length / N"),
+    (lambda: fitting_study(**{**PAPER, "segment_counts": ()}, n_draws=4),
+     r"`segment_counts` must hold at least one"),
     (lambda: motor_trajectories([[0.0]], [0.3], ALPHA0, L_Q, 1, 0.05), r"`times` must have"),
 ])
 def test_bad_input(call, match):

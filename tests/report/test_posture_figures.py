@@ -5,13 +5,14 @@ import pytest
 from wptskin.posture import fitting_rmse, fitting_study, obstacle_sequence
 from wptskin.report.figure_files import save_figure
 from wptskin.report.posture_figures import fitting_figure, obstacle_figure
+from wptskin.studies import PAPER_FITTING
 
 matplotlib.use("Agg")
 
 
 @pytest.fixture(scope="module")
 def study():
-    return fitting_study(n_draws=10, n_phases=6, n_points=121, seed=1)
+    return fitting_study(**{**PAPER_FITTING, "n_draws": 10}, n_phases=6, n_points=121, seed=1)
 
 
 def test_fitting_figure_draws_rmse_and_chains(study, tmp_path):

@@ -98,7 +98,8 @@ def test_a_cached_result_repeats_the_warnings_of_its_computation(cache):
 def test_the_fitting_study_is_the_same_from_the_cache(cache, monkeypatch):
     from wptskin.posture.fitting import fitting_study
 
-    args = dict(total_length=0.6, quarter_length=0.15, segment_counts=(2, 3), n_draws=30)
+    args = dict(total_length=0.6, quarter_length=0.15, alpha0=0.7, segment_counts=(2, 3),
+                n_draws=30, min_length=0.02)
     monkeypatch.setenv("WPTSKIN_CACHE", "0")
     off = fitting_study(**args)
     monkeypatch.setenv("WPTSKIN_CACHE", "1")

@@ -263,27 +263,30 @@ class FittingStudy:
         return "\n".join(lines)
 
 
-def fitting_study(total_length=0.6, quarter_length=0.15, alpha0=0.7,
-                  segment_counts=(2, 3, 4, 5), n_draws: int = 1000, min_length=0.02,
-                  seed: int = 0, n_phases: int = 24, n_points: int = 301,
+def fitting_study(*, total_length, quarter_length, alpha0, segment_counts, n_draws: int,
+                  min_length, seed: int = 0, n_phases: int = 24, n_points: int = 301,
                   align: str = "head") -> FittingStudy:
-    r"""Reproduce the paper's fitting study of the arc model on a serpenoid.
+    r"""The paper's fitting study of the arc model on a serpenoid, for any body.
+
+    The paper's values are :data:`wptskin.studies.PAPER_FITTING`
+    (``fitting_study(**PAPER_FITTING)``); :func:`wptskin.studies.fitting` takes them from
+    a design.
 
     Parameters
     ----------
-    total_length : float, optional
-        L_all [m] (paper: 0.6 m).
-    quarter_length : float, optional
-        l [m] (paper: 0.15 m, so that L_all = 4 l).
-    alpha0 : float, optional
-        Winding angle [rad] (paper: 0.7 rad).
-    segment_counts : sequence of int, optional
-        Values of N (paper: 2..5).
-    n_draws : int, optional
+    total_length : float
+        L_all [m].
+    quarter_length : float
+        l [m] (the paper's L_all / 4).
+    alpha0 : float
+        Winding angle [rad].
+    segment_counts : sequence of int
+        Values of N.
+    n_draws : int
         D, random length sets per N.
-    min_length : float, optional
+    min_length : float
         Shortest segment in the draws [m]; with the paper's 2 cm and N = 2 the lengths
-        range over the paper's 2-58 cm.
+        range over 2-58 cm.
     seed : int, optional
         Seed of :func:`numpy.random.default_rng`.
     n_phases : int, optional
@@ -308,8 +311,9 @@ def fitting_study(total_length=0.6, quarter_length=0.15, alpha0=0.7,
     :math:`L = L_{min} + (L_{all} - N L_{min})\, w` with w from the flat Dirichlet
     distribution, so each L_i lies in [L_min, L_all - (N-1) L_min] (2-58 cm for N = 2).
 
-    With the defaults (L_all = 60 cm, l = 15 cm, alpha_0 = 0.7 rad, D = 1000 draws with
-    seed 0, 24 phases, 301 points), the RMSE [cm] is (equal segments at omega t = 0 and
+    With the paper's values (L_all = 60 cm, l = 15 cm, alpha_0 = 0.7 rad, N = 2..5,
+    D = 1000 draws of segments of 2 cm at least) and the defaults (seed 0, 24 phases, 301
+    points), the RMSE [cm] is (equal segments at omega t = 0 and
     averaged over the cycle; random segments: mean, min and max over the draws of the
     cycle average):
 

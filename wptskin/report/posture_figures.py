@@ -7,7 +7,9 @@ Each function draws a new figure, or into the axes (``ax=``) or figure (``fig=``
 Examples
 --------
 >>> from wptskin.posture import fitting_study
->>> fig = fitting_figure(fitting_study(n_draws=5, n_phases=4, n_points=61))
+>>> from wptskin.studies import PAPER_FITTING
+>>> study = fitting_study(**{**PAPER_FITTING, "n_draws": 5}, n_phases=4, n_points=61)
+>>> fig = fitting_figure(study)
 >>> [ax.get_title(loc="left")[:3] for ax in fig.axes]
 ['(a)', '(b)', '(c)', '(d)', '(e)']
 """
