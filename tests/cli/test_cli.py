@@ -278,3 +278,14 @@ def test_sweep_command_writes_netcdf_and_resumes(tmp_path, capsys, kanada_path):
     assert main(args) == 0  # every case is in the checkpoint: the same result again
     capsys.readouterr()
     xr.testing.assert_identical(first, xr.load_dataset(out, engine="h5netcdf"))
+
+
+def test_a_renamed_design_key_is_said_at_the_terminal(edited_design, line_of):
+    """The CLI shows wptskin's deprecations, which Python hides outside __main__."""
+    path, text = edited_design(("tx_rx_distance = ", "distance = "))
+    done = subprocess.run([sys.executable, "-m", "wptskin.cli", "check", str(path)],
+                          capture_output=True, text=True)
+    assert done.returncode == 0
+    line = line_of(text, "distance = ")
+    assert (f"{path}:{line}: `layout.distance` is deprecated; use `layout.tx_rx_distance`"
+            in done.stderr)

@@ -16,6 +16,7 @@ from __future__ import annotations
 import json
 import os
 import sys
+import warnings
 
 from wptskin.errors import WptskinError
 
@@ -43,7 +44,12 @@ def main(argv: list[str] | None = None) -> int:
                       "few seconds; numba keeps them for every later run)", file=sys.stderr)
             compile_kernels(progress=not silent)
     try:
-        with quiet(silent):
+        with quiet(silent), warnings.catch_warnings():
+            if not sys.warnoptions:  # -W given: the user's choice stands
+                # wptskin's deprecations (a renamed design-file key) are for the person at
+                # the terminal; Python shows DeprecationWarning only from __main__.
+                warnings.filterwarnings("default", category=DeprecationWarning,
+                                        module=r"wptskin(\.|$)")
             result = args.run(args)
     except WptskinError as err:
         if args.debug:
