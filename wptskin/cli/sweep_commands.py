@@ -32,7 +32,9 @@ def run_sweep(args) -> dict:
     lines = [*sweep_summary_lines(design.name, grid, ds), f"wrote {path}"]
     return {"text": "\n".join(lines),
             "json": {"design": design.name, "cases": len(grid), "output": str(path),
-                     "variables": sorted(ds.data_vars)}}
+                     "variables": sorted(ds.data_vars),
+                     "units": {name: ds[name].attrs["units"] for name in sorted(ds.variables)
+                               if "units" in ds[name].attrs}}}
 
 
 def run_optimise(args) -> dict:

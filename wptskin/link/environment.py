@@ -167,17 +167,22 @@ class WidthStudy(Display):
         return self.points[int(np.nanargmax(values))]
 
     def to_json(self) -> dict:
-        """``{"measure", "tuning", "unit", "metal", "loop_rule", "rows"}`` in SI."""
+        """``{"measure", "tuning", "unit", "metal", "loop_rule", "units", "rows"}`` in SI.
+
+        ``units`` gives each row key's SI unit (efficiencies and k are fractions, "1").
+        """
+        units = {"width": "m", "efficiency": "1", "efficiency_with_metal": "1"}
         rows = []
         for p in self.points:
             row = {"width": p.width, "efficiency": p.efficiency,
                    "efficiency_with_metal": p.efficiency_with_metal}
             if p.loop_side is not None:
                 row |= {"loop_side": p.loop_side, "loop_coupling": p.loop_coupling}
+                units |= {"loop_side": "m", "loop_coupling": "1"}
             rows.append(row)
         return {"measure": self.measure.name, "tuning": self.measure.tuning,
                 "unit": self.unit, "metal": list(self.metal), "loop_rule": self.loop_rule,
-                "rows": rows}
+                "units": units, "rows": rows}
 
 
 def loop_for_width(design: Design, width: float):

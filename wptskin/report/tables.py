@@ -92,7 +92,8 @@ class Table:
 
     def to_json(self) -> dict:
         """The table as JSON-ready data: SI numbers, keys named as the printed rows."""
-        units = {row.key: _si_unit(row.unit) for row in (*self.notes, *self.rows) if row.unit}
+        units = {row.key: _si_unit(row.unit) for row in (*self.notes, *self.rows)
+                 if row.unit is not None}  # a plain number ("": k, Q) is "1"
         coils = [{"name": name, **{row.key: row.values[i] for row in self.rows}}
                  for i, name in enumerate(self.columns)]
         notes: dict = {}

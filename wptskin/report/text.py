@@ -534,7 +534,8 @@ def sweep_summary_lines(name: str, grid, ds) -> list[str]:
     list of str
         The number of cases and the grid's shape; the highest joint efficiency [%] (the
         output ``joint_loop`` if the dataset has it, else ``joint_direct``) and the
-        parameters there (SI), if swept; the number of failed cases, if any.
+        parameters there in SI, each with its coordinate's ``units`` (none for a count),
+        if swept; the number of failed cases, if any.
     """
     lines = [f"{name}: {len(grid)} cases ({grid.kind}: "
              + " x ".join(f"{n} ({len(v)})" for n, v in zip(grid.names, grid.values,
@@ -543,14 +544,19 @@ def sweep_summary_lines(name: str, grid, ds) -> list[str]:
     if joint is not None:
         eta = ds[joint]
         best = np.unravel_index(int(np.nanargmax(eta.values)), eta.shape)
-        where = ", ".join(f"{d} = {float(ds[d].values[i]):g}"
+        where = ", ".join(f"{d} = {_with_unit(float(ds[d].values[i]), ds[d].attrs.get('units'))}"
                           for d, i in zip(eta.dims, best, strict=True) if d in ds.coords)
         lines.append(f"best joint efficiency ({joint}) "
-                     f"{100 * float(np.nanmax(eta.values)):.2f} % at {where} (SI)")
+                     f"{100 * float(np.nanmax(eta.values)):.2f} % at {where}")
     if ds.attrs.get("failed_cases"):
         lines.append(f"{ds.attrs['failed_cases']} cases failed (NaN; see the `error` "
                      "variable)")
     return lines
+
+
+def _with_unit(value: float, unit: str | None) -> str:
+    """``"0.04 m"``; a plain number for a count or fraction (unit "1", "" or None)."""
+    return f"{value:g}" if unit in (None, "", "1") else f"{value:g} {unit}"
 
 
 def optimisation_json(study) -> dict:
