@@ -23,7 +23,20 @@ from wptskin.errors import InputError
 from wptskin.geometry import Filament
 
 __all__ = ["mutual_inductance", "self_inductance", "external_inductance",
-           "internal_inductance", "inductance_matrix", "coupling_coefficients"]
+           "internal_inductance", "inductance_matrix", "coupling_coefficients",
+           "SAME_CIRCLE", "MIN_WIRE_TO_ARC_RADIUS"]
+
+#: Two recorded arcs whose circles agree to this fraction of the radius (centres, radii,
+#: and planes: tilt times radius) lie on the same circle: in double precision the arc
+#: kernels cannot tell such circles apart (the squared distance of a point of one from
+#: the other is lost against r^2 below about 2e-8 r), so their mutual inductance is refused.
+SAME_CIRCLE = 1e-7
+
+#: The smallest wire radius, as a fraction of the radius of a filament's arcs, for which
+#: the arc kernels resolve the reduced kernel 1/sqrt(R^2 + a^2): below about 2e-8 the a^2
+#: is lost against r^2 in double precision (a 1000 km loop needs a wire of 10 cm or more).
+MIN_WIRE_TO_ARC_RADIUS = 1e-7
+
 
 def mutual_inductance(a: Filament, b: Filament) -> float:
     """Mutual inductance of two filaments [H].
@@ -44,7 +57,10 @@ def mutual_inductance(a: Filament, b: Filament) -> float:
     Raises
     ------
     InputError
-        If an argument is not a Filament, or the two paths share a stretch of wire.
+        If an argument is not a Filament, or the two paths share a stretch of wire:
+        overlapping collinear segments, or recorded arcs on the same circle (to
+        :data:`SAME_CIRCLE` of the radius) whose angular ranges overlap, such as a loop
+        and a copy of it translated by zero or by 1e-15 m.
 
     Examples
     --------
@@ -56,11 +72,59 @@ def mutual_inductance(a: Filament, b: Filament) -> float:
     """
     _check_filament(a, "a")
     _check_filament(b, "b")
+    return _mutual(a, b, "`a` and `b`")
+
+
+def _mutual(a: Filament, b: Filament, names: str) -> float:
+    """M of two checked filaments [H]; ``names`` names the pair in the error messages."""
+    pair = _arcs_on_one_circle(a, b)
+    if pair is not None:
+        i, j = pair
+        arc = a.arcs[i]
+        raise InputError(f"{names} must not share a stretch of wire (their mutual inductance "
+                         f"diverges); got arc {i} of {a.name!r} and arc {j} of {b.name!r} on "
+                         f"the same circle (radius {arc.radius:.6g} m, centre "
+                         f"{arc.center.tolist()} m, to {SAME_CIRCLE:g} of the radius) over "
+                         "overlapping angles.")
     value = MU0 / (4 * np.pi) * _neumann(a, b)
     if not np.isfinite(value):
-        raise InputError("`a` and `b` must not share a stretch of wire (their mutual "
-                         "inductance diverges); got overlapping collinear segments.")
+        raise InputError(f"{names} must not share a stretch of wire (their mutual inductance "
+                         f"diverges); got overlapping collinear segments of {a.name!r} and "
+                         f"{b.name!r}.")
     return value
+
+
+def _arcs_on_one_circle(a: Filament, b: Filament) -> tuple[int, int] | None:
+    """The first pair (i, j) of arcs of a and b on the same circle over overlapping angles.
+
+    Arcs are on the same circle when centres, radii and planes (tilt times radius) agree
+    to :data:`SAME_CIRCLE` of the radius; their angles overlap when b's range of angles,
+    seen in a's frame (either way round), meets a's over more than SAME_CIRCLE [rad], so
+    arcs that only meet end to end pass. None if no pair is.
+    """
+    rows_a, rows_b = a.arc_rows[:, None, :], b.arc_rows[None, :, :]
+    if rows_a.size == 0 or rows_b.size == 0:
+        return None
+    r_a, r_b = rows_a[..., 9], rows_b[..., 9]
+    tol = SAME_CIRCLE * np.maximum(r_a, r_b)
+    e1_a, e2_a, e1_b = rows_a[..., 3:6], rows_a[..., 6:9], rows_b[..., 3:6]
+    n_a, n_b = np.cross(e1_a, e2_a), np.cross(e1_b, rows_b[..., 6:9])
+    same = ((np.abs(r_a - r_b) <= tol)
+            & (np.linalg.norm(rows_a[..., :3] - rows_b[..., :3], axis=-1) <= tol)
+            & (np.linalg.norm(np.cross(n_a, n_b), axis=-1) * r_a <= tol))
+    if not same.any():
+        return None
+    # b's angles in a's frame: [low, low + sweep_b], b running either way round.
+    sweep_a, sweep_b = rows_a[..., 10], rows_b[..., 10]
+    start = np.arctan2(np.sum(e1_b * e2_a, axis=-1), np.sum(e1_b * e1_a, axis=-1))
+    low = np.where(np.sum(n_a * n_b, axis=-1) > 0, start, start - sweep_b)
+    low = (low + SAME_CIRCLE) % (2 * np.pi) - SAME_CIRCLE  # in [-tol, 2 pi - tol)
+    overlap = same & ((low < sweep_a - SAME_CIRCLE)
+                      | (low + sweep_b > 2 * np.pi + SAME_CIRCLE))
+    if not overlap.any():
+        return None
+    i, j = np.argwhere(overlap)[0]
+    return int(i), int(j)
 
 
 def self_inductance(f: Filament, frequency=None) -> float:
@@ -94,6 +158,14 @@ def self_inductance(f: Filament, frequency=None) -> float:
     The internal part is Im(Z_i) / omega per metre of wire from the exact Bessel-function
     internal impedance of a round wire (mu0 mu_r / (8 pi) per metre at DC), times the
     length.
+
+    Raises
+    ------
+    InputError
+        If ``f`` is not a Filament, or its wire radius is below
+        :data:`MIN_WIRE_TO_ARC_RADIUS` times the radius of one of its arcs: a loop of
+        radius R needs a wire radius of at least 1e-7 R (1000 km: 10 cm), a range that
+        every real coil is far inside.
     """
     return float(external_inductance(f) + internal_inductance(f, frequency))
 
@@ -101,9 +173,11 @@ def self_inductance(f: Filament, frequency=None) -> float:
 def external_inductance(f: Filament) -> float:
     """The external part of a filament's self-inductance, current on the wire surface [H].
 
-    See :func:`self_inductance` for the model; it does not depend on frequency.
+    See :func:`self_inductance` for the model and the valid range; it does not depend on
+    frequency.
     """
     _check_filament(f, "f")
+    _check_wire_resolves_arcs(f, "f")
     a2 = f.wire_radius**2
     lines, arcs = f.line_segments, f.arc_rows
     return MU0 / (4 * np.pi) * (_segments.neumann_self_sum(lines, f.wire_radius)
@@ -149,16 +223,26 @@ def inductance_matrix(filaments: Sequence[Filament], frequency=None) -> np.ndarr
     -------
     ndarray, shape (n, n)
         Symmetric: self-inductances on the diagonal, mutual inductances off it [H].
+
+    Raises
+    ------
+    InputError
+        For what :func:`self_inductance` and :func:`mutual_inductance` refuse, naming the
+        filaments by index (``filaments[i]``): coincident coils, for example.
     """
     items = list(filaments)
     if not items:
         raise InputError("`filaments` must contain at least one Filament; got none.")
     n = len(items)
+    for i, fi in enumerate(items):
+        _check_filament(fi, f"filaments[{i}]")
+        _check_wire_resolves_arcs(fi, f"filaments[{i}]")
     out = np.empty((n, n))
     for i, fi in enumerate(items):
         out[i, i] = self_inductance(fi, frequency)
         for j in range(i + 1, n):
-            out[i, j] = out[j, i] = mutual_inductance(fi, items[j])
+            out[i, j] = out[j, i] = _mutual(fi, items[j],
+                                            f"`filaments[{i}]` and `filaments[{j}]`")
     return out
 
 
@@ -189,6 +273,15 @@ def _neumann(a: Filament, b: Filament) -> float:
             + _arcs.arcs_lines_sum(a.arc_rows, b.line_segments, 0.0)
             + _arcs.arcs_lines_sum(b.arc_rows, a.line_segments, 0.0)
             + _arcs.arcs_arcs_sum(a.arc_rows, b.arc_rows, 0.0))
+
+
+def _check_wire_resolves_arcs(f: Filament, name: str) -> None:
+    for k, arc in enumerate(f.arcs):
+        if f.wire_radius < MIN_WIRE_TO_ARC_RADIUS * arc.radius:
+            raise InputError(f"`{name}.wire_radius` must be at least {MIN_WIRE_TO_ARC_RADIUS:g} "
+                             f"times the radius of each arc of {f.name!r} (the arc kernels "
+                             f"resolve no thinner wire); got {f.wire_radius:.6g} m for arc {k} "
+                             f"of radius {arc.radius:.6g} m.")
 
 
 def _check_filament(f, name: str) -> None:
