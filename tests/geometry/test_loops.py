@@ -77,3 +77,22 @@ def test_polyline_folding_back():
 def test_polyline_crossing_in_projection_only_is_fine():
     over = [[0, 0, 0], [1, 1, 0], [1, 0, 0.01], [0, 1, 0.01]]
     assert polyline(over, 1e-3, closed=False).n_segments == 3
+
+
+@pytest.mark.parametrize("closing", [[0, 0, 0], [0.0, -0.0, 0.0]])
+def test_a_repeated_closing_point_is_dropped(closing):
+    # Issue 19: a closed polyline whose last point repeats the first is the same loop.
+    square = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]]
+    again = polyline([*square, closing], 1e-3)
+    plain = polyline(square, 1e-3)
+    np.testing.assert_array_equal(again.points, plain.points)
+    assert again.closed and again.n_segments == plain.n_segments == 4
+    np.testing.assert_array_equal(again.segments, plain.segments)
+    assert again.length == plain.length == 4.0
+
+
+def test_an_open_polyline_ending_where_it_starts_is_refused():
+    # Open, the repeated point is a real vertex: the last segment meets the first.
+    with pytest.raises(InputError, match="must describe a path that does not intersect "
+                                         "itself; got segments 0 and 3 meeting"):
+        polyline([[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0, 0, 0]], 1e-3, closed=False)

@@ -91,7 +91,8 @@ def polyline(points, wire_radius, closed: bool = True, conductor: str | Conducto
     Parameters
     ----------
     points : array_like, shape (n, 3)
-        Vertices [m] (or a pint quantity array).
+        Vertices [m] (or a pint quantity array). For a closed path a last vertex equal to
+        the first is dropped, so listing the starting point again gives the same filament.
     wire_radius : float or str or pint.Quantity
         Radius of the wire [m].
     closed : bool, optional
