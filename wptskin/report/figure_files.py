@@ -2,19 +2,84 @@
 
 :func:`save_figure` writes any of the report's figures (a
 :class:`matplotlib.figure.Figure`) through a temporary file, so that a failure leaves
-no half-written image behind.
+no half-written image behind; :func:`figure_path` checks the path first (a caller can
+check it before computing what it will draw).
 """
 
 from __future__ import annotations
 
 import os
+import warnings
 from pathlib import Path
 
+from matplotlib.backend_bases import FigureCanvasBase
 from matplotlib.figure import Figure
 
+from wptskin.errors import InputError, WptskinWarning
 from wptskin.iotools.atomic import atomic_path
 
-__all__ = ["save_figure"]
+__all__ = ["save_figure", "figure_path", "FIGURE_FORMATS", "DEFAULT_FORMAT"]
+
+#: The file formats a figure can be written in, by extension (matplotlib's).
+FIGURE_FORMATS = tuple(FigureCanvasBase.get_supported_filetypes())
+
+#: The format of a path without an extension.
+DEFAULT_FORMAT = "png"
+
+
+def figure_path(path: str | os.PathLike) -> Path:
+    """The file a figure at ``path`` is written to, checked before anything is drawn.
+
+    Parameters
+    ----------
+    path : str or path-like
+        The output file. Its extension selects the format; a path without one gets
+        ``.png`` (:data:`DEFAULT_FORMAT`), with a warning that says so.
+
+    Returns
+    -------
+    pathlib.Path
+        The path to write (``path``, or ``path`` with ``.png`` added).
+
+    Raises
+    ------
+    InputError
+        If ``path`` is empty, is an existing folder, lies under an existing file, or has
+        an extension that is not a figure format (the message lists them).
+
+    Warns
+    -----
+    WptskinWarning
+        When ``.png`` was added.
+
+    Examples
+    --------
+    >>> figure_path("out/geometry.svg").as_posix()
+    'out/geometry.svg'
+    >>> figure_path("out/geometry.docx")
+    Traceback (most recent call last):
+    ...
+    wptskin.errors.InputError: `path` must end in a figure format (...); got 'out/geometry.docx'.
+    """
+    text = os.fspath(path)
+    if not str(text).strip():
+        raise InputError(f"`path` must name a file; got {text!r}.")
+    target = Path(text)
+    if target.is_dir():
+        raise InputError(f"`path` must name a file, not an existing folder; got {text!r}.")
+    for parent in target.parents:
+        if parent.exists() and not parent.is_dir():
+            raise InputError(f"`path` must lie in a folder, but {str(parent)!r} is a file; "
+                             f"got {text!r}.")
+    suffix = target.suffix.lower().lstrip(".")
+    if not suffix:
+        target = target.with_name(f"{target.name}.{DEFAULT_FORMAT}")
+        warnings.warn(f"{text!r} has no extension: writing {DEFAULT_FORMAT.upper()} to "
+                      f"{str(target)!r}.", WptskinWarning, stacklevel=2)
+    elif suffix not in FIGURE_FORMATS:
+        listed = ", ".join(f".{f}" for f in FIGURE_FORMATS)
+        raise InputError(f"`path` must end in a figure format ({listed}); got {text!r}.")
+    return target
 
 
 def save_figure(fig: Figure, path: str | os.PathLike, dpi: int = 150) -> Path:
@@ -25,7 +90,8 @@ def save_figure(fig: Figure, path: str | os.PathLike, dpi: int = 150) -> Path:
     fig : matplotlib.figure.Figure
         The figure.
     path : str or path-like
-        The output file; its extension selects the format (``.png``, ``.pdf``, ``.svg``).
+        The output file; its extension selects the format (``.png``, ``.pdf``, ``.svg``;
+        none: ``.png`` is added, :func:`figure_path`).
     dpi : int, optional
         Resolution for raster formats [dots per inch].
 
@@ -33,8 +99,13 @@ def save_figure(fig: Figure, path: str | os.PathLike, dpi: int = 150) -> Path:
     -------
     pathlib.Path
         The path written.
+
+    Raises
+    ------
+    InputError
+        For a path :func:`figure_path` refuses.
     """
-    path = Path(path)
+    path = figure_path(path)
     with atomic_path(path) as tmp:
         fig.savefig(tmp, dpi=dpi)
     return path
