@@ -36,7 +36,7 @@ from wptskin.errors import InputError, UnitError
 
 # ``ureg`` and ``Quantity`` come from the module's __getattr__ (pint loads on first use)
 __all__ = ["ureg", "Quantity", "registry", "SI_UNITS", "parse_quantity", "to_si",  # noqa: F822
-           "format_quantity"]
+           "format_quantity", "si_unit"]
 
 if TYPE_CHECKING:
     import pint
@@ -208,6 +208,36 @@ def format_quantity(value: float, unit: str, digits: int = 3) -> str:
     si = ureg.Quantity(1.0, target).to_base_units()
     magnitude = value / si.magnitude
     return f"{magnitude:.{digits}g} {target:~P}"
+
+
+def si_unit(unit: str) -> str:
+    """The SI unit, as JSON and netCDF name it, of values shown in ``unit``.
+
+    Parameters
+    ----------
+    unit : str
+        A display unit in pint's syntax; ``""`` for a plain number.
+
+    Returns
+    -------
+    str
+        The unit of :data:`SI_UNITS` with the same dimension; ``"rad"`` for an angle and
+        ``"1"`` for any other dimensionless unit (pint counts the radian as dimensionless,
+        so that an efficiency shown in ``"percent"`` would otherwise read ``"rad"``).
+
+    Examples
+    --------
+    >>> si_unit("cm"), si_unit("uH"), si_unit("percent"), si_unit(""), si_unit("deg")
+    ('m', 'H', '1', '1', 'rad')
+    """
+    ureg = registry()
+    dims = ureg.Unit(unit).dimensionality
+    if not dims:
+        return "rad" if unit in ("rad", "deg", "degree", "radian") else "1"
+    for si in SI_UNITS.values():
+        if si != "dimensionless" and ureg.Unit(si).dimensionality == dims:
+            return si
+    return "1"
 
 
 def _a(dimension: str) -> str:

@@ -22,7 +22,7 @@ import numpy as np
 from wptskin.design import Design, Winding
 from wptskin.design.specs import Reference
 from wptskin.em.wire import dc_resistance
-from wptskin.units import SI_UNITS, format_quantity, ureg
+from wptskin.units import format_quantity, si_unit
 
 if TYPE_CHECKING:  # the link (numba, scipy) is not loaded for a design's summary
     from wptskin.link import CoilParameters, LinkSummary
@@ -352,15 +352,7 @@ def points(difference: float) -> str:
 
 
 def _si_unit(unit: str) -> str:
-    if unit == POINTS:
-        return "1"
-    dims = ureg.Unit(unit).dimensionality
-    if not dims:  # percent, ppm, ...: a fraction (pint counts rad as dimensionless too)
-        return "rad" if unit in ("rad", "deg", "degree", "radian") else "1"
-    for si in SI_UNITS.values():
-        if si != "dimensionless" and ureg.Unit(si).dimensionality == dims:
-            return si
-    return "1"
+    return "1" if unit == POINTS else si_unit(unit)  # points: a difference of fractions
 
 
 def study_table(names, results, design: Design, title: str) -> Table:
