@@ -233,7 +233,7 @@ def test_budget_prints_the_waterfall_and_draws_it(tmp_path, capsys, kanada_path)
     assert main(["budget", str(kanada_path), "--supply", "4.5 V", "--json"]) == 0
     data = json.loads(capsys.readouterr().out)
     assert data["stages"]["DC supply"] > data["stages"]["delivered to unit 1"] > 0
-    assert set(data["units"]) == {"unit 1", "unit 2", "fixed unit"}
+    assert set(data["joint_units"]) == {"unit 1", "unit 2", "fixed unit"}
 
 
 def test_posture_obstacle_runs_the_papers_sequence(capsys, kanada_path):

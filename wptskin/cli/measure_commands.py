@@ -40,7 +40,8 @@ def run_ingest(args) -> dict:
     written = [write_csv(out / "measurements.csv", rows, SUMMARY_COLUMNS),
                write_csv(out / "spectra.csv", spectrum_rows(files), SPECTRUM_COLUMNS)]
     text = [f"{len(files)} files at {args.frequency / 1e6:g} MHz", "", file_lines(rows)]
-    data = {"files": rows, "experiments": {}}
+    data = {"files": rows, "experiments": {},  # the files' SI units; "" (a number) is "1"
+            "units": {k: u or "1" for k, u in SUMMARY_COLUMNS.items() if u is not None}}
     for group, members in experiment_groups(rows).items():
         table = experiment_table(group, members)
         text += ["", table.to_text()]
@@ -96,6 +97,7 @@ def run_calibrate(args) -> dict:
         value, error = eta.pop("measured")
         lines.append(design_efficiency_line(f0, value, error, eta))
         data["efficiency"] = {"measured": value, **eta}
+        data["units"] = {**data.get("units", {}), "efficiency": "1"}
     if args.output:
         path = save_figure(overlay_figure(freq, measurement.network.z, models,
                                           title=lines[0], design_frequency=design.frequency),

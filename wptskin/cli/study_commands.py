@@ -92,9 +92,11 @@ def run_posture(args) -> dict:
     data["placement"] = {"placement": placement, "side_offset": offset,
                          "body_width": design.robot_width,
                          "side": side if placement == "side" else None}
+    data["units"] = {**data["units"], "side_offset": "m", "body_width": "m"}
     if args.gait:
         text += "\n" + worst_posture_line(results, design)
         data["worst_joint_as_driven"] = min(r.joint_as_driven for r in results)
+        data["units"]["worst_joint_as_driven"] = "1"
     if args.output:
         path = save_figure(draw[0](*draw[1:]), args.output)
         text += f"\nwrote {path}"
@@ -179,6 +181,7 @@ def run_budget(args) -> dict:
             volts, at = paper
             data["reference_input"] = {"supply_voltage": volts,
                                        "delivered": at.delivered_power}
+            data["units"] |= {"supply_voltage": "V", "delivered": "W"}
     if args.spice:
         from wptskin.power.spice import compare_with_spice
         from wptskin.report.text import spice_comparison_json, spice_comparison_text

@@ -65,7 +65,7 @@ from wptskin.units import format_quantity
 
 __all__ = ["FIT_PARAMETERS", "CalibrationFit", "fit_calibration", "calibrated_design",
            "distance_shifted", "MeasurementSetup", "measurement_setup", "measurement_model",
-           "efficiency_at_design", "TargetFit", "fit_targets"]
+           "efficiency_at_design", "TargetFit", "fit_targets", "PARAMETER_UNITS"]
 
 
 @dataclass(frozen=True, repr=False, kw_only=True)
@@ -128,7 +128,7 @@ class CalibrationFit(Display):
         """The model's conditions, one line per fitted value, then the residuals."""
         lines = list(self.model_notes)
         for name, value in self.values.items():
-            unit = _UNITS[name]
+            unit = PARAMETER_UNITS[name]
             text = (f"{value:.4g} +- {self.errors[name]:.2g}" if unit == "1" else
                     f"{format_quantity(value, unit, 4)} +- "
                     f"{format_quantity(self.errors[name], unit, 2)}")
@@ -142,10 +142,11 @@ class CalibrationFit(Display):
         return tuple(lines)
 
 
-_UNITS = {"R_TX extra": "ohm", "R_RX extra": "ohm", "k scale": "1",
-          "distance offset": "mm", "C_TX": "pF", "C_RX": "pF", "L_TX series": "nH",
-          "L_RX series": "nH", "tx.pitch": "mm", "rx.pitch": "mm",
-          "layout.lateral_offset": "mm"}
+#: The display unit of each fitted parameter (its SI unit: :func:`wptskin.units.si_unit`).
+PARAMETER_UNITS = {"R_TX extra": "ohm", "R_RX extra": "ohm", "k scale": "1",
+                   "distance offset": "mm", "C_TX": "pF", "C_RX": "pF", "L_TX series": "nH",
+                   "L_RX series": "nH", "tx.pitch": "mm", "rx.pitch": "mm",
+                   "layout.lateral_offset": "mm"}
 
 #: Fitted parameters that change the coils' shape or place (the link is rebuilt).
 _REBUILT = ("tx.pitch", "rx.pitch", "layout.lateral_offset")

@@ -24,6 +24,7 @@ from __future__ import annotations
 import numpy as np
 
 import wptskin
+from wptskin.units import format_quantity, si_unit
 
 __all__ = ["design_calibration_json", "calibration_header", "link_provenance",
            "fitting_text", "fitting_json", "worst_posture_line", "field_lines",
@@ -50,11 +51,20 @@ def design_calibration_json(fit) -> dict:
     -------
     dict
         ``source``, ``ports`` (list), ``values`` and ``errors`` (by parameter, SI),
-        ``residual_before``, ``residual_after`` and ``notes`` (list of str).
+        ``residual_before``, ``residual_after`` [1], ``notes`` (list of str) and ``units``.
     """
     return {"source": fit.source, "ports": list(fit.ports), "values": fit.values,
             "errors": fit.errors, "residual_before": fit.residual_before,
-            "residual_after": fit.residual_after, "notes": list(fit.notes)}
+            "residual_after": fit.residual_after, "notes": list(fit.notes),
+            "units": _fit_units(fit)}
+
+
+def _fit_units(fit) -> dict:
+    """The SI unit of each fitted parameter, and of the relative residuals ("1")."""
+    from wptskin.measure.calibrate import PARAMETER_UNITS
+
+    return {**{k: si_unit(PARAMETER_UNITS[k]) for k in fit.values},
+            "residual_before": "1", "residual_after": "1"}
 
 
 def calibration_header(calibration: dict) -> str:
@@ -90,11 +100,12 @@ def calibration_fit_json(fit) -> dict:
     -------
     dict
         ``values``, ``errors`` and ``initial`` (by parameter, SI), ``residual_before``,
-        ``residual_after`` and ``at_bound`` (the parameters that ended on a bound).
+        ``residual_after`` [1], ``at_bound`` (the parameters that ended on a bound) and
+        ``units``.
     """
     return {"values": fit.values, "errors": fit.errors, "initial": fit.initial,
             "residual_before": fit.residual_before, "residual_after": fit.residual_after,
-            "at_bound": list(fit.at_bound)}
+            "at_bound": list(fit.at_bound), "units": _fit_units(fit)}
 
 
 def design_efficiency_line(frequency: float, measured: float, error: float,
@@ -151,12 +162,13 @@ def coil_values_json(params, rx: int) -> dict:
     -------
     dict
         ``inductance`` [H] and ``resistance`` [ohm] of the TX and the RX (lists of two),
-        ``coupling`` [1] between them and the calibration ``notes`` of the coils.
+        ``coupling`` [1] between them, the calibration ``notes`` of the coils and ``units``.
     """
     p = params
     return {"inductance": [p.inductance[0, 0], p.inductance[rx, rx]],
             "resistance": [p.resistance[0], p.resistance[rx]],
-            "coupling": p.coupling[0, rx], "notes": list(p.calibration_notes)}
+            "coupling": p.coupling[0, rx], "notes": list(p.calibration_notes),
+            "units": {"inductance": "H", "resistance": "ohm", "coupling": "1"}}
 
 
 def target_fit_json(fit) -> dict:
@@ -171,11 +183,13 @@ def target_fit_json(fit) -> dict:
     -------
     dict
         ``values``, ``initial`` and ``bounds`` (lists of two) by parameter [m],
-        ``targets``, ``model_before`` and ``model_after`` (the measured and modelled L).
+        ``targets``, ``model_before`` and ``model_after`` (the measured and modelled L
+        by coil, ``"L_TX"``, ``"L_RX"``) and ``units``.
     """
     return {"values": fit.values, "initial": fit.initial,
             "bounds": {k: list(v) for k, v in fit.bounds.items()}, "targets": fit.targets,
-            "model_before": fit.model_before, "model_after": fit.model_after}
+            "model_before": fit.model_before, "model_after": fit.model_after,
+            "units": {**_fit_units(fit), **dict.fromkeys(fit.targets, "H")}}
 
 
 # --- the link, postures and the field ----------------------------------------------------
@@ -311,12 +325,14 @@ def budget_json(budget) -> dict:
     Returns
     -------
     dict
-        ``stages`` (power by stage [W]), ``efficiency`` (DC to DC [1]) and ``units``
-        (by name: ``dc_voltage`` of the rectifier [V] and ``browned_out``).
+        ``stages`` (power by stage [W]), ``efficiency`` (DC to DC [1]), ``joint_units``
+        (by name: ``dc_voltage`` of the rectifier [V] and ``browned_out``) and ``units``
+        (the unit of each quantity, as in every other command's JSON).
     """
     return {"stages": dict(budget.stages()), "efficiency": budget.efficiency,
-            "units": {u.name: {"dc_voltage": u.rectifier.dc_voltage,
-                               "browned_out": u.browned_out} for u in budget.units}}
+            "joint_units": {u.name: {"dc_voltage": u.rectifier.dc_voltage,
+                                     "browned_out": u.browned_out} for u in budget.units},
+            "units": {"stages": "W", "efficiency": "1", "dc_voltage": "V"}}
 
 
 def reference_power_text(reference, paper) -> str:
@@ -415,14 +431,16 @@ def gait_power_json(result) -> dict:
     Returns
     -------
     dict
-        ``times`` [s], ``units`` (names), ``board_input``, ``load`` and ``cell`` [W] and
-        ``charge`` [1] (lists per time of lists per unit), ``brownouts`` ((unit, time
-        [s]) pairs) and ``supply_power`` [W].
+        ``times`` [s], ``joint_units`` (names), ``board_input``, ``load`` and ``cell``
+        [W] and ``charge`` [1] (lists per time of lists per unit), ``brownouts`` ((unit,
+        time [s]) pairs), ``supply_power`` [W] and ``units`` (the unit of each quantity).
     """
-    return {"times": result.times.tolist(), "units": list(result.names),
+    return {"times": result.times.tolist(), "joint_units": list(result.names),
             "board_input": result.board_input.tolist(), "load": result.load.tolist(),
             "cell": result.cell.tolist(), "charge": result.charge.tolist(),
-            "brownouts": result.brownouts(), "supply_power": result.supply_power.tolist()}
+            "brownouts": result.brownouts(), "supply_power": result.supply_power.tolist(),
+            "units": {"times": "s", "board_input": "W", "load": "W", "cell": "W",
+                      "charge": "1", "brownouts": "s", "supply_power": "W"}}
 
 
 # --- reports, studies, the cache, sweeps and optimisations ----------------------------------
@@ -534,8 +552,7 @@ def sweep_summary_lines(name: str, grid, ds) -> list[str]:
     list of str
         The number of cases and the grid's shape; the highest joint efficiency [%] (the
         output ``joint_loop`` if the dataset has it, else ``joint_direct``) and the
-        parameters there in SI, each with its coordinate's ``units`` (none for a count),
-        if swept; the number of failed cases, if any.
+        parameters there with their units, if swept; the number of failed cases, if any.
     """
     lines = [f"{name}: {len(grid)} cases ({grid.kind}: "
              + " x ".join(f"{n} ({len(v)})" for n, v in zip(grid.names, grid.values,
@@ -544,19 +561,15 @@ def sweep_summary_lines(name: str, grid, ds) -> list[str]:
     if joint is not None:
         eta = ds[joint]
         best = np.unravel_index(int(np.nanargmax(eta.values)), eta.shape)
-        where = ", ".join(f"{d} = {_with_unit(float(ds[d].values[i]), ds[d].attrs.get('units'))}"
-                          for d, i in zip(eta.dims, best, strict=True) if d in ds.coords)
+        where = ", ".join(  # "tx.width = 0.03 m"; a count (unit "1") as a plain number
+            f"{d} = {format_quantity(float(ds[d].values[i]), ds[d].attrs.get('units', '1'), 6)}"
+            .rstrip() for d, i in zip(eta.dims, best, strict=True) if d in ds.coords)
         lines.append(f"best joint efficiency ({joint}) "
                      f"{100 * float(np.nanmax(eta.values)):.2f} % at {where}")
     if ds.attrs.get("failed_cases"):
         lines.append(f"{ds.attrs['failed_cases']} cases failed (NaN; see the `error` "
                      "variable)")
     return lines
-
-
-def _with_unit(value: float, unit: str | None) -> str:
-    """``"0.04 m"``; a plain number for a count or fraction (unit "1", "" or None)."""
-    return f"{value:g}" if unit in (None, "", "1") else f"{value:g} {unit}"
 
 
 def optimisation_json(study) -> dict:
