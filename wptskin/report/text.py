@@ -234,8 +234,9 @@ def fitting_text(study, name: str) -> str:
 
 def fitting_json(study) -> dict:
     """The table of :func:`fitting_text` as JSON-ready data: lists by column, RMSE in m."""
-    return {**{k: np.asarray(v).tolist() for k, v in study.table().items()},
-            "units": {"rmse": "m"}}
+    table = study.table()  # N (segments, "1"), then RMSE columns: each key's unit
+    return {**{k: np.asarray(v).tolist() for k, v in table.items()},
+            "units": {k: "1" if k == "N" else "m" for k in table}}
 
 
 def worst_posture_line(results, design) -> str:
