@@ -68,3 +68,19 @@ def test_format_quantity():
     assert format_quantity(0.55, "cm") == "55 cm"
     assert format_quantity(2.5e-6, "uH") == "2.5 µH"
     assert format_quantity(6.78e6, "MHz", digits=4) == "6.78 MHz"
+
+
+def test_lists_of_quantities_are_converted_element_by_element():
+    """A list of per-point quantities keeps each element's unit (it lost them silently)."""
+    from wptskin.units import registry, to_si
+
+    q = registry().Quantity
+    points = [q([0, 0, 0], "cm"), q([1, 0, 0], "cm"), q([10, 10, 0], "mm")]
+    np.testing.assert_array_equal(to_si(points, "length", "points"),
+                                  [[0, 0, 0], [0.01, 0, 0], [0.01, 0.01, 0]])
+    np.testing.assert_array_equal(to_si(["1 cm", 0.5, ["2 mm", "3 mm"][0]], "length", "x"),
+                                  [0.01, 0.5, 0.002])
+    with pytest.raises(UnitError, match=r"`points\[1\]` must be a length"):
+        to_si([q(1, "cm"), q(1, "kg")], "length", "points")
+    with pytest.raises(UnitError, match=r"`x\[1\]` must be a length with its unit"):
+        to_si(["1 cm", 2.0], "length", "x", require_unit=True)

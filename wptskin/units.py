@@ -126,6 +126,12 @@ def parse_quantity(text: str, name: str) -> pint.Quantity:
     return quantity
 
 
+def _holds_units(items) -> bool:
+    """Whether a list or tuple holds a string or quantity anywhere (nested lists too)."""
+    return any(isinstance(v, str) or _is_quantity(v)
+               or (isinstance(v, (list, tuple)) and _holds_units(v)) for v in items)
+
+
 def to_si(value, dimension: str, name: str, *, require_unit: bool = False):
     """Convert a value with or without units to a plain SI float or array.
 
@@ -133,7 +139,8 @@ def to_si(value, dimension: str, name: str, *, require_unit: bool = False):
     ----------
     value : str, pint.Quantity, float or array_like
         A string with units (``"4 cm"``), a pint quantity, or a plain number or array,
-        which is taken to be in SI units already.
+        which is taken to be in SI units already; a list (or nested lists) of such
+        values, each converted (``["1 cm", "2 cm"]``, ``[Q_([0, 0, 0], "cm"), ...]``).
     dimension : str
         One of the keys of :data:`SI_UNITS` (``"length"``, ``"frequency"``, ...).
     name : str
@@ -161,6 +168,9 @@ def to_si(value, dimension: str, name: str, *, require_unit: bool = False):
             value.magnitude, str(value.units))
     elif isinstance(value, bool):
         raise UnitError(f"`{name}` must be {_a(dimension)} in {unit}; got {value!r}.")
+    elif isinstance(value, (list, tuple)) and _holds_units(value):  # each converted
+        return np.array([to_si(v, dimension, f"{name}[{i}]", require_unit=require_unit)
+                         for i, v in enumerate(value)], dtype=float)
     else:
         if require_unit and dimension != "dimensionless":
             raise UnitError(
