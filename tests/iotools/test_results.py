@@ -29,3 +29,16 @@ def test_missing_column_leaves_no_file(tmp_path):
 
 def test_column_name():
     assert column_name("l1", "H") == "l1_H" and column_name("k", "") == "k"
+
+
+def test_text_a_spreadsheet_would_run_is_quoted(tmp_path):
+    import csv
+
+    rows = [{"name": '=HYPERLINK("http://x","y")', "value": -1.5},
+            {"name": "@SUM(A1)", "value": 2.0}, {"name": "+1", "value": None},
+            {"name": "plain - text", "value": 0.0}]
+    path = write_csv(tmp_path / "t.csv", rows, {"name": None, "value": "m"})
+    with open(path, newline="", encoding="utf-8") as handle:
+        cells = list(csv.reader(handle))[1:]
+    assert cells == [["'=HYPERLINK(\"http://x\",\"y\")", "-1.5"], ["'@SUM(A1)", "2.0"],
+                     ["'+1", ""], ["plain - text", "0.0"]]  # numbers as they are

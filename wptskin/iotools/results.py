@@ -21,14 +21,26 @@ def column_name(name: str, unit: str | None) -> str:
     return f"{name}_{unit}" if unit else name
 
 
+#: The first characters with which a spreadsheet reads a text cell as a formula.
+_FORMULA_STARTS = ("=", "+", "-", "@", "\t", "\r")
+
+
 def _cell(value) -> str:
+    """A CSV cell: numbers as written, formula-like text quoted.
+
+    Text a spreadsheet would run as a formula (``=HYPERLINK(...)`` in a sidecar's
+    description) gets a leading ``'``.
+    """
     if value is None or (isinstance(value, float) and math.isnan(value)):
         return ""
     if isinstance(value, bool):
         return "true" if value else "false"
     if isinstance(value, float):
         return repr(value)
-    return str(value)
+    text = str(value)
+    if isinstance(value, str) and text.startswith(_FORMULA_STARTS):
+        return "'" + text
+    return text
 
 
 def write_csv(path, rows, columns: dict) -> Path:
@@ -42,7 +54,9 @@ def write_csv(path, rows, columns: dict) -> Path:
         One dict per row, keyed by column name; values in SI.
     columns : dict of str to (str or None)
         Column names and their SI units ("" or None for none); the header is
-        :func:`column_name` of each. Empty cells are missing values (None or NaN).
+        :func:`column_name` of each. Empty cells are missing values (None or NaN); a
+        text cell starting with ``=``, ``+``, ``-``, ``@``, a tab or a carriage return gets
+        a leading ``'``, so that a spreadsheet shows it as text instead of running it.
 
     Returns
     -------
