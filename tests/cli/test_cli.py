@@ -289,3 +289,13 @@ def test_a_renamed_design_key_is_said_at_the_terminal(edited_design, line_of):
     line = line_of(text, "distance = ")
     assert (f"{path}:{line}: `layout.distance` is deprecated; use `layout.tx_rx_distance`"
             in done.stderr)
+
+
+def test_control_characters_in_names_do_not_reach_the_terminal(edited_design, capsys):
+    """A name holding ANSI escapes is printed with them escaped (issue 19 point 7)."""
+    path, _ = edited_design(('name = "kanada2025"', 'name = "k\\u001b[2J\\u001b[31mred"'))
+    assert main(["check", str(path)]) == 0
+    out = capsys.readouterr().out
+    assert "\x1b" not in out and "k\\x1b[2J\\x1b[31mred" in out
+    assert main(["check", str(path), "--json"]) == 0  # JSON escapes them itself
+    assert "\x1b" not in capsys.readouterr().out

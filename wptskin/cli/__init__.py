@@ -20,10 +20,25 @@ import warnings
 
 from wptskin.errors import WptskinError
 
-__all__ = ["main"]
+__all__ = ["main", "terminal_safe"]
 
 #: Commands that compute no inductance (no kernels compiled ahead for them).
 _NO_KERNELS = {"check", "geometry", "cache"}
+
+
+def terminal_safe(text: str) -> str:
+    r"""``text`` with its control characters shown as escapes, lines and tabs kept.
+
+    A design's or a file's name may hold ANSI escapes that would otherwise recolour,
+    move or clear the user's terminal; each such character is printed as its Python
+    escape (``\x1b``).
+
+    Examples
+    --------
+    >>> terminal_safe("unit \x1b[2J1\tok")
+    'unit \\x1b[2J1\tok'
+    """
+    return "".join(c if c in "\n\t" or c.isprintable() else repr(c)[1:-1] for c in text)
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -54,7 +69,7 @@ def main(argv: list[str] | None = None) -> int:
     except WptskinError as err:
         if args.debug:
             raise
-        print(f"wptskin: error: {err}", file=sys.stderr)
+        print(f"wptskin: error: {terminal_safe(str(err))}", file=sys.stderr)
         return 1
     calibration = getattr(args, "calibration", None)
     if calibration is not None:  # every output of a calibrated design says so, first
@@ -63,7 +78,8 @@ def main(argv: list[str] | None = None) -> int:
         result["text"] = calibration_header(calibration) + result["text"]
         result["json"] = {"calibration": calibration, **result["json"]}
     try:
-        print(json.dumps(result["json"], indent=2) if args.json else result["text"])
+        print(json.dumps(result["json"], indent=2) if args.json
+              else terminal_safe(result["text"]))
         sys.stdout.flush()
     except BrokenPipeError:  # the reader (| head) went away: stop quietly
         os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
