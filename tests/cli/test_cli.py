@@ -299,3 +299,21 @@ def test_control_characters_in_names_do_not_reach_the_terminal(edited_design, ca
     assert "\x1b" not in out and "k\\x1b[2J\\x1b[31mred" in out
     assert main(["check", str(path), "--json"]) == 0  # JSON escapes them itself
     assert "\x1b" not in capsys.readouterr().out
+
+
+def test_bad_output_paths_fail_before_any_work(tmp_path, capsys, kanada_path, monkeypatch):
+    """issue 19 point 6: -o is checked first; a report into a file never builds."""
+    import wptskin.report.build as build
+
+    monkeypatch.setattr(build, "build_document", lambda *a, **k: pytest.fail("built"))
+    blocker = tmp_path / "a_file"
+    blocker.write_text("x")
+    assert main(["report", str(kanada_path), "-o", str(blocker)]) == 1
+    assert "`directory` must be a folder, not an existing file" in capsys.readouterr().err
+    assert main(["report", str(kanada_path), "-o", str(blocker / "sub")]) == 1
+    assert "is a file" in capsys.readouterr().err
+    for output, message in ((tmp_path, "not an existing folder"),
+                            (tmp_path / "g.docx", "must end in a figure format")):
+        assert main(["posture", str(kanada_path), "--shape", "C", "-o", str(output)]) == 1
+        err = capsys.readouterr().err
+        assert err.startswith("wptskin: error: -o/--output: `path` must") and message in err

@@ -25,6 +25,9 @@ __all__ = ["main", "terminal_safe"]
 #: Commands that compute no inductance (no kernels compiled ahead for them).
 _NO_KERNELS = {"check", "geometry", "cache"}
 
+#: Commands whose ``-o`` is a figure file, checked before they compute.
+_FIGURE_OUTPUT = {"geometry", "field", "posture", "budget", "calibrate"}
+
 
 def terminal_safe(text: str) -> str:
     r"""``text`` with its control characters shown as escapes, lines and tabs kept.
@@ -50,6 +53,14 @@ def main(argv: list[str] | None = None) -> int:
     from wptskin.runtime.progress import quiet
 
     silent = args.quiet_all or getattr(args, "quiet", False)
+    if args.command in _FIGURE_OUTPUT and getattr(args, "output", None):
+        from wptskin.report.figure_files import figure_path
+
+        try:  # a bad -o fails now, not after the work (a missing extension gets .png)
+            args.output = figure_path(args.output)
+        except WptskinError as err:
+            print(f"wptskin: error: -o/--output: {terminal_safe(str(err))}", file=sys.stderr)
+            return 1
     if args.command not in _NO_KERNELS:
         from wptskin.em.kernel_cache import compile_kernels, kernels_cached
 

@@ -242,9 +242,17 @@ def write_design_report(design: Design, directory, pdf: bool = True, progress: b
     -------
     (list of pathlib.Path, list of SectionOutcome)
         The files written and how each section went.
+
+    Raises
+    ------
+    InputError
+        If ``directory`` cannot be the report's folder
+        (:func:`~wptskin.report.output.output_folder`), before anything is computed.
     """
+    from wptskin.report.output import output_folder
     from wptskin.report.render import FigureRenderer
 
+    output_folder(directory)  # a bad folder fails now, not after the whole build
     with FigureRenderer(pdf_layout=pdf) as renderer:
         document, outcomes = build_document(design, progress, calibration, sections, skip,
                                             workers, renderer)

@@ -30,7 +30,44 @@ from wptskin.report.html import render_html
 from wptskin.report.pdf import render_pdf
 from wptskin.report.render import HTML_DPI, FigureRenderer, Rendering
 
-__all__ = ["write_report", "safe_output_path"]
+__all__ = ["output_folder", "write_report", "safe_output_path"]
+
+
+def output_folder(directory: str | os.PathLike) -> Path:
+    """The report's output folder, checked before anything is computed.
+
+    Parameters
+    ----------
+    directory : str or path-like
+        The folder; it need not exist yet (it is created when the report is written).
+
+    Returns
+    -------
+    pathlib.Path
+
+    Raises
+    ------
+    InputError
+        If ``directory`` is empty, is an existing file, lies under a file, or exists but
+        cannot be written.
+    """
+    text = os.fspath(directory)
+    if not str(text).strip():
+        raise InputError(f"`directory` must name a folder; got {text!r}.")
+    folder = Path(text)
+    if folder.exists() and not folder.is_dir():
+        raise InputError(f"`directory` must be a folder, not an existing file; got {text!r}.")
+    for parent in folder.parents:
+        if parent.exists():
+            if not parent.is_dir():
+                raise InputError(f"`directory` must lie in a folder, but {str(parent)!r} is "
+                                 f"a file; got {text!r}.")
+            break
+    existing = folder if folder.exists() else next(p for p in folder.parents if p.exists())
+    if not os.access(existing, os.W_OK | os.X_OK):
+        raise InputError(f"`directory` must be a folder you can write; {str(existing)!r} "
+                         f"is not writable (got {text!r}).")
+    return folder
 
 
 def safe_output_path(directory: str | os.PathLike, name: str, *,
