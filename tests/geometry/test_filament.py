@@ -90,7 +90,9 @@ def test_rotated_angle_with_wrong_unit():
     ([[0, 0], [1, 0], [1, 1]], {}, r"`points` must have shape \(n, 3\); got shape \(3, 2\)"),
     ([[0, 0, 0], [np.nan, 0, 0], [1, 1, 0]], {}, "`points` must contain only finite"),
     ([[0, 0, 0], [0, 0, 0], [1, 1, 0]], {}, "must not repeat a vertex; got vertex 0"),
-    ([["a", 0, 0], [1, 0, 0], [1, 1, 0]], {}, "`points` must be a number, an array of numbers"),
+    # a string is read as a quantity, element by element ('a' is pint's annum)
+    ([["a", 0, 0], [1, 0, 0], [1, 1, 0]], {}, r"`points\[0\]\[0\]` must be a length"),
+    ([[{}, 0, 0], [1, 0, 0], [1, 1, 0]], {}, "`points` must be a number, an array of numbers"),
 ])
 def test_bad_points(points, kwargs, message):
     with pytest.raises(InputError, match=message):

@@ -104,6 +104,10 @@ def test_custom_lead_gap():
     ({"lead_gap": "2.5 cm"}, r"`lead_gap` must be shorter than the straight part of the inner "
                              r"turn's side at -x \(0.02 m\)"),
     ({"wire_radius": 0}, "`wire_radius` must be a positive length"),
+    # issue 19: a TX 0.1 mm wide with a 1 mm wire was accepted and computed
+    ({"width": "0.1 mm"}, r"`width` must be more than two wire radii \(0.002 m\), or the "
+                          "opposite sides' wires would touch; got 0.0001 m"),
+    ({"length": "2 mm"}, r"`length` must be more than two wire radii \(0.002 m\)"),
 ])
 def test_helix_bad_input(kwargs, message):
     args = {"length": "55 cm", "width": "4 cm", "turns": 2, "pitch": "3 mm",

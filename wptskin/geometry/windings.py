@@ -155,6 +155,10 @@ def rectangular_winding(length, width, turns, pitch, wire_radius, winding, corne
     if p < 2 * a:
         raise InputError(f"`pitch` must be at least two wire radii ({2 * a:g} m), or the "
                          f"turns would overlap; got {p:g} m.")
+    for side, value in (("length", lx), ("width", wy)):
+        if value <= 2 * a:  # opposite sides' wires would touch or cross
+            raise InputError(f"`{side}` must be more than two wire radii ({2 * a:g} m), or "
+                             f"the opposite sides' wires would touch; got {value:g} m.")
     if r0 > min(lx, wy) / 2:
         raise InputError(f"`corner_radius` must be at most half the shorter side "
                          f"({min(lx, wy) / 2:g} m); got {r0:g} m.")
