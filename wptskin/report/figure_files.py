@@ -17,6 +17,7 @@ from matplotlib.figure import Figure
 
 from wptskin.errors import InputError, WptskinWarning
 from wptskin.iotools.atomic import atomic_path
+from wptskin.report._paths import file_among_parents
 
 __all__ = ["save_figure", "figure_path", "FIGURE_FORMATS", "DEFAULT_FORMAT"]
 
@@ -67,10 +68,10 @@ def figure_path(path: str | os.PathLike) -> Path:
     target = Path(text)
     if target.is_dir():
         raise InputError(f"`path` must name a file, not an existing folder; got {text!r}.")
-    for parent in target.parents:
-        if parent.exists() and not parent.is_dir():
-            raise InputError(f"`path` must lie in a folder, but {str(parent)!r} is a file; "
-                             f"got {text!r}.")
+    blocker = file_among_parents(target)
+    if blocker is not None:
+        raise InputError(f"`path` must lie in a folder, but {str(blocker)!r} is a file; "
+                         f"got {text!r}.")
     suffix = target.suffix.lower().lstrip(".")
     if not suffix:
         target = target.with_name(f"{target.name}.{DEFAULT_FORMAT}")

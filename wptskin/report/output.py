@@ -25,6 +25,7 @@ from matplotlib.figure import Figure
 
 from wptskin.errors import InputError
 from wptskin.iotools.atomic import atomic_paths
+from wptskin.report._paths import file_among_parents
 from wptskin.report.document import Document, FigureItem
 from wptskin.report.html import render_html
 from wptskin.report.pdf import render_pdf
@@ -57,12 +58,10 @@ def output_folder(directory: str | os.PathLike) -> Path:
     folder = Path(text)
     if folder.exists() and not folder.is_dir():
         raise InputError(f"`directory` must be a folder, not an existing file; got {text!r}.")
-    for parent in folder.parents:
-        if parent.exists():
-            if not parent.is_dir():
-                raise InputError(f"`directory` must lie in a folder, but {str(parent)!r} is "
-                                 f"a file; got {text!r}.")
-            break
+    blocker = file_among_parents(folder)
+    if blocker is not None:
+        raise InputError(f"`directory` must lie in a folder, but {str(blocker)!r} is a "
+                         f"file; got {text!r}.")
     existing = folder if folder.exists() else next(p for p in folder.parents if p.exists())
     if not os.access(existing, os.W_OK | os.X_OK):
         raise InputError(f"`directory` must be a folder you can write; {str(existing)!r} "
