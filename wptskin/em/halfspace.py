@@ -94,10 +94,14 @@ mirrored filaments, over the true arcs. The remainder is
   largest value; typical errors are ``1e-14``. Small groups of point pairs (a slanted
   step has its own heights) are evaluated directly;
 - along the filaments: Gauss-Legendre points (``order``, 10 by default) on panels no longer
-  than ``H_min``, on straight segments and on the true arcs (circles, rounded corners),
-  so no polygon error enters. The remainder kernel is analytic within ``H`` of the path,
-  which bounds the error by about ``4.2^(-2 order)``: ``1e-12`` of the remainder at
-  ``order = 10``.
+  than ``h_f + H_min / 2`` on a filament whose lowest height is ``h_f`` (``H_min`` on the
+  lowest one), on straight segments and on the true arcs (circles, rounded corners), so
+  no polygon error enters. The remainder kernel is analytic within ``H`` of the path, and
+  every pair a filament's point is in has ``H >= h_f + H_min / 2``, the panel's length:
+  that bounds the error by about ``4.2^(-2 order)``, ``1e-12`` of the remainder at
+  ``order = 10``. (A coil higher than the lowest one gets longer panels, so fewer points:
+  the paper's report, with RX coils at 2 cm and a loop at 5 mm, sums 0.4 times the pairs
+  it would with panels of ``H_min`` everywhere.)
 
 Accuracy: the image part to rounding, the remainder to about ``1e-12`` of itself, so
 ``dL`` and ``dR`` (which comes from the remainder alone) are both good to ``1e-12``
@@ -106,7 +110,7 @@ stainless steel), far inside the ``1e-8`` aimed at: against the classical single
 integral for a circular loop the tests measure ``dL`` to ``1e-15`` and ``dR`` to
 ``4e-13``.
 
-Cost: ``P = order x (wire length / H_min + number of segments and arcs)`` Gauss points,
+Cost: ``P = order x (wire length / panel + number of segments and arcs)`` Gauss points,
 ``P^2 / 2`` kernel evaluations (a compiled table look-up, about 0.1 us each) and one table
 (a few ms) per distinct height sum, plus the closed-form image term. The paper's TX (55 x
 4 cm, 2 turns, planar) over copper: 1250 points and 0.08 s at 1 cm, 2370 points and 0.27
@@ -441,8 +445,9 @@ def halfspace_impedance(filaments, frequency, layers, surface=0.0, *, order=GAUS
     order : int, optional
         Gauss-Legendre points per panel along the filaments (default 10).
     panel_length : float or str or pint.Quantity, optional
-        Longest panel along the filaments [m]; by default twice the lowest height above
-        the surface, ``H_min``.
+        Longest panel along every filament [m]; by default a filament's own lowest
+        height above the surface plus the lowest of all filaments (``H_min`` for the
+        lowest filament).
 
     Returns
     -------
@@ -498,10 +503,12 @@ def halfspace_impedance(filaments, frequency, layers, surface=0.0, *, order=GAUS
                          f"got shape {freq.shape}.")
     thickness, sigma, mu = layer_arrays(layers)
     order = _validate.count(order, "order", minimum=1)
-    lowest = min(float(np.concatenate([f.points[:, 2], _arc_samples(f, 65)[:, 2]]).min())
-                 for f in items) - surf
-    panel = 2.0 * lowest if panel_length is None else _validate.positive(panel_length,
-                                                                         "panel_length")
+    own = [float(np.concatenate([f.points[:, 2], _arc_samples(f, 65)[:, 2]]).min()) - surf
+           for f in items]
+    # Each filament's panels span its own lowest height plus the lowest of all, never more
+    # than the height sum H of any pair it is in: the bound of the module notes holds.
+    panels = ([h + min(own) for h in own] if panel_length is None
+              else [_validate.positive(panel_length, "panel_length")] * len(items))
     n = len(items)
     image = np.empty((n, n))
     mirrored = [f.mirrored(surf) for f in items]
@@ -510,7 +517,7 @@ def halfspace_impedance(filaments, frequency, layers, surface=0.0, *, order=GAUS
             image[i, j] = image[j, i] = mutual_inductance(items[i], mirrored[j])
     pos, dl, owner = [], [], []
     for i, f in enumerate(items):
-        p, d = _gauss_points(f, panel, order)
+        p, d = _gauss_points(f, panels[i], order)
         pos.append(p)
         dl.append(d)
         owner.append(np.full(len(p), i))
