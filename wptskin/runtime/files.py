@@ -247,8 +247,17 @@ if hasattr(os, "register_at_fork"):
     os.register_at_fork(after_in_child=_forget_locks_in_child)
 
 
+def _lock_backend() -> str:
+    """The system call that locks a lock file here: ``"msvcrt"`` or ``"fcntl"``.
+
+    ``"msvcrt"`` on Windows (``msvcrt.locking`` of one byte), else ``"fcntl"``
+    (``fcntl.flock`` of the whole file). One place, so that a test can take either path.
+    """
+    return "msvcrt" if os.name == "nt" else "fcntl"
+
+
 def _try_lock(fd: int) -> bool:
-    if os.name == "nt":  # pragma: no cover - Windows
+    if _lock_backend() == "msvcrt":
         import msvcrt
 
         os.lseek(fd, _WINDOWS_BYTE, os.SEEK_SET)
@@ -270,7 +279,7 @@ def _try_lock(fd: int) -> bool:
 
 
 def _unlock(fd: int) -> None:
-    if os.name == "nt":  # pragma: no cover - Windows
+    if _lock_backend() == "msvcrt":
         import msvcrt
 
         os.lseek(fd, _WINDOWS_BYTE, os.SEEK_SET)
@@ -363,7 +372,8 @@ def folder_lock(folder: str | os.PathLike, argument: str, user: str = "process")
         os.write(fd, record.encode())
         yield path
     finally:
-        if os.name != "nt":
+        windows = _lock_backend() == "msvcrt"
+        if not windows:
             try:  # removed while still locked: a waiter then finds a new file
                 os.unlink(path)
             except OSError:
@@ -373,3 +383,8 @@ def folder_lock(folder: str | os.PathLike, argument: str, user: str = "process")
             _unlock(fd)
         finally:
             os.close(fd)
+        if windows:  # Windows removes no file that is open: after closing it, unless a
+            try:     # waiter has opened it meanwhile (then it stays, and is theirs)
+                os.unlink(path)
+            except OSError:
+                pass
