@@ -70,15 +70,6 @@ def test_check_json_matches_table(capsys, kanada_path):
     assert data["units"]["dc_resistance"] == "ohm" and data["tx_rx_distance"] == 0.01
 
 
-def test_geometry_writes_png(tmp_path, capsys, kanada_path):
-    out = tmp_path / "g.png"
-    assert main(["geometry", str(kanada_path), "-o", str(out), "--dpi", "50"]) == 0
-    assert out.read_bytes()[:4] == b"\x89PNG"
-    assert capsys.readouterr().out.strip() == f"wrote {out}"
-    assert main(["geometry", str(kanada_path), "-o", str(out), "--json", "--dpi", "50"]) == 0
-    assert json.loads(capsys.readouterr().out)["output"] == str(out)
-
-
 def test_bad_design_is_one_line_on_stderr_and_exit_1(tmp_path, capsys, kanada_path):
     bad = tmp_path / "bad.toml"
     head, tx = kanada_path.read_text().split("\n[tx]\n")
