@@ -44,7 +44,11 @@ def run_report(source: Path, design: Path, cache: Path, output: Path,
 
     ``verbose``: ask for the section times (the baseline's report has no --verbose).
     """
-    env = {**os.environ, "PYTHONPATH": str(source), "WPTSKIN_CACHE_DIR": str(cache)}
+    # Python's bytecode cache on, as in a user's install (a sandbox may turn it off with
+    # PYTHONDONTWRITEBYTECODE: every run then compiles wptskin's 140 modules, 0.3-0.5 s).
+    env = {key: value for key, value in os.environ.items()
+           if key != "PYTHONDONTWRITEBYTECODE"}
+    env |= {"PYTHONPATH": str(source), "WPTSKIN_CACHE_DIR": str(cache)}
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
     start = time.perf_counter()
     done = subprocess.run([sys.executable, "-m", "wptskin.cli", "report", str(design),
