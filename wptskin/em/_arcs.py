@@ -27,7 +27,7 @@ import numpy as np
 from wptskin.em._segments import GK_WG, GK_WK, GK_X, cross3, dot3, segment_inner, sub3
 
 __all__ = ["carlson_rf", "carlson_rd", "arc_inner", "arcs_lines_sum", "arcs_arcs_sum",
-           "arcs_self_sum", "TOLERANCE"]
+           "arcs_self_sum", "arcs_lines_rows", "arcs_arcs_rows", "arcs_self_rows", "TOLERANCE"]
 
 _jit = numba.njit(cache=True, nogil=True)
 
@@ -195,10 +195,19 @@ def _over_arc(arc_a, kind, other, a2):
 @_jit
 def arcs_lines_sum(arcs, lines, a2):
     """Sum over arcs (n, 11) and line segments (m, 2, 3) of the Neumann integral [m]."""
-    total = 0.0
+    return arcs_lines_rows(arcs, lines, a2, 0, arcs.shape[0], 0.0)
+
+
+@_jit
+def arcs_lines_rows(arcs, lines, a2, lo, hi, total):
+    """``total`` plus the terms of :func:`arcs_lines_sum` of the arcs ``lo <= i < hi`` [m].
+
+    Rows taken in order, each call carrying the previous total, give the same sum to the
+    last bit as one call over all of them (as for every ``*_rows`` kernel here).
+    """
     row = np.empty(6)
     line = arcs.shape[0] * 0  # an int64, not a literal 0: one compiled _over_arc for both
-    for i in range(arcs.shape[0]):
+    for i in range(lo, hi):
         for j in range(lines.shape[0]):
             for k in range(3):  # element by element: a slice copy compiles shape checks
                 row[k] = lines[j, 0, k]
@@ -210,9 +219,14 @@ def arcs_lines_sum(arcs, lines, a2):
 @_jit
 def arcs_arcs_sum(arcs_a, arcs_b, a2):
     """Sum over two sets of arcs (n, 11), (m, 11) of the Neumann integral [m]."""
-    total = 0.0
-    arc = arcs_a.shape[0] * 0 + 1  # an int64 (see arcs_lines_sum)
-    for i in range(arcs_a.shape[0]):
+    return arcs_arcs_rows(arcs_a, arcs_b, a2, 0, arcs_a.shape[0], 0.0)
+
+
+@_jit
+def arcs_arcs_rows(arcs_a, arcs_b, a2, lo, hi, total):
+    """``total`` plus the terms of :func:`arcs_arcs_sum` of the arcs ``lo <= i < hi`` of A."""
+    arc = arcs_a.shape[0] * 0 + 1  # an int64 (see arcs_lines_rows)
+    for i in range(lo, hi):
         for j in range(arcs_b.shape[0]):
             total += _over_arc(arcs_a[i], arc, arcs_b[j], a2)
     return total
@@ -221,9 +235,17 @@ def arcs_arcs_sum(arcs_a, arcs_b, a2):
 @_jit
 def arcs_self_sum(arcs, a2):
     """Sum over all ordered pairs of one set of arcs, each with itself included [m]."""
-    total = 0.0
-    arc = arcs.shape[0] * 0 + 1  # an int64 (see arcs_lines_sum)
-    for i in range(arcs.shape[0]):
+    return arcs_self_rows(arcs, a2, 0, arcs.shape[0], 0.0)
+
+
+@_jit
+def arcs_self_rows(arcs, a2, lo, hi, total):
+    """``total`` plus the terms of :func:`arcs_self_sum` of the rows ``lo <= i < hi`` [m].
+
+    Row i holds arc i with itself and twice with every later arc j > i (n - i terms).
+    """
+    arc = arcs.shape[0] * 0 + 1  # an int64 (see arcs_lines_rows)
+    for i in range(lo, hi):
         total += _over_arc(arcs[i], arc, arcs[i], a2)
         for j in range(i + 1, arcs.shape[0]):
             total += 2.0 * _over_arc(arcs[i], arc, arcs[j], a2)

@@ -54,7 +54,8 @@ import math
 import numba
 import numpy as np
 
-__all__ = ["neumann_segments", "neumann_sum", "neumann_self_sum", "self_segment", "pair",
+__all__ = ["neumann_segments", "neumann_sum", "neumann_self_sum", "neumann_rows",
+           "neumann_self_rows", "self_segment", "pair",
            "PARALLEL_SIN", "GENERAL_SIN", "FAR_PAIR", "UNEQUAL", "segment_inner", "sub3", "dot3",
            "cross3", "GK_X", "GK_WK", "GK_WG", "first_difference_sum",
            "second_difference_sum"]
@@ -433,8 +434,17 @@ def neumann_sum(seg_a, seg_b):
 
     ``seg_a``, ``seg_b``: arrays (n, 2, 3) and (m, 2, 3) of segment end points [m].
     """
-    total = 0.0
-    for i in range(seg_a.shape[0]):
+    return neumann_rows(seg_a, seg_b, 0, seg_a.shape[0], 0.0)
+
+
+@_jit
+def neumann_rows(seg_a, seg_b, lo, hi, total):
+    """``total`` plus the terms of :func:`neumann_sum` of the rows ``lo <= i < hi`` of A [m].
+
+    Rows taken in order, each call carrying the previous one's total, add the terms in
+    the same order as one call over all rows: the sum is the same to the last bit.
+    """
+    for i in range(lo, hi):
         for j in range(seg_b.shape[0]):
             total += pair(seg_a[i, 0], seg_a[i, 1], seg_b[j, 0], seg_b[j, 1], 0.0)
     return total
@@ -450,10 +460,20 @@ def neumann_self_sum(seg, radius):
     segment into pieces leaves it unchanged, and for smooth curves the sum converges to
     the thin-wire inductance as the segments shrink.
     """
-    total = 0.0
+    return neumann_self_rows(seg, radius, 0, seg.shape[0], 0.0)
+
+
+@_jit
+def neumann_self_rows(seg, radius, lo, hi, total):
+    """``total`` plus the terms of :func:`neumann_self_sum` of the rows ``lo <= i < hi`` [m].
+
+    Row i holds segment i with itself and with every later segment j > i (n - i terms);
+    rows taken in order, each call carrying the previous total, give the same sum to the
+    last bit as one call.
+    """
     n = seg.shape[0]
     a2 = radius * radius
-    for i in range(n):
+    for i in range(lo, hi):
         total += self_segment(_norm(sub3(seg[i, 1], seg[i, 0])), radius)
         for j in range(i + 1, n):
             total += 2.0 * pair(seg[i, 0], seg[i, 1], seg[j, 0], seg[j, 1], a2)

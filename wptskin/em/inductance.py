@@ -22,10 +22,11 @@ from wptskin.em import _arcs, _far, _segments
 from wptskin.em.skin import internal_inductance_per_length
 from wptskin.errors import InputError
 from wptskin.geometry import Filament
+from wptskin.runtime.progress import progress
 
 __all__ = ["mutual_inductance", "self_inductance", "external_inductance",
            "internal_inductance", "inductance_matrix", "coupling_coefficients",
-           "SAME_CIRCLE", "MIN_WIRE_TO_ARC_RADIUS"]
+           "SAME_CIRCLE", "MIN_WIRE_TO_ARC_RADIUS", "CHUNK_PAIRS", "PAIRS_PER_CHUNK"]
 
 #: Two recorded arcs whose circles agree to this fraction of the radius (centres, radii,
 #: and planes: tilt times radius) lie on the same circle: in double precision the arc
@@ -37,6 +38,16 @@ SAME_CIRCLE = 1e-7
 #: the arc kernels resolve the reduced kernel 1/sqrt(R^2 + a^2): below about 2e-8 the a^2
 #: is lost against r^2 in double precision (a 1000 km loop needs a wire of 10 cm or more).
 MIN_WIRE_TO_ARC_RADIUS = 1e-7
+
+#: A Neumann integral (one self-inductance, or the mutual inductance of two filaments) of
+#: more element pairs than this runs in chunks of rows, with a progress bar on a terminal
+#: (5 s of straight-segment pairs at about 4e6 /s; the shipped coils have under 1e4 pairs,
+#: a TX of 10,000 turns 1.8e9). Below it each sum is one call of its compiled kernel.
+CHUNK_PAIRS = 20_000_000
+#: Element pairs per chunk of rows (about half a second of segment pairs). The chunks
+#: depend on the sizes alone, and each carries the running total into the next, so a
+#: chunked sum equals the one-call sum to the last bit, bar or not.
+PAIRS_PER_CHUNK = 2_000_000
 
 
 def mutual_inductance(a: Filament, b: Filament) -> float:
@@ -83,6 +94,9 @@ def mutual_inductance(a: Filament, b: Filament) -> float:
       is B_centre x area to 1e-15 (+ 0.41 (s/L)^2, the next term);
     - nearer coils with arcs: about 1e-12 (the arc quadratures stop at 1e-13 of the
       integral of |integrand|); polylines: 1e-13.
+
+    Two filaments of more than :data:`CHUNK_PAIRS` element pairs are summed in chunks of
+    rows with a progress bar on a terminal, to the same bits as in one call.
 
     Every length only enters through ratios, so sizes from micrometres to kilometres
     are computed alike (L and M scale exactly with size, up to rounding). What limits
@@ -203,6 +217,10 @@ def self_inductance(f: Filament, frequency=None) -> float:
     internal impedance of a round wire (mu0 mu_r / (8 pi) per metre at DC), times the
     length.
 
+    A wire of more than :data:`CHUNK_PAIRS` element pairs (thousands of turns) is summed
+    in chunks of rows with a progress bar on a terminal; the value is the same to the
+    last bit.
+
     Raises
     ------
     InputError
@@ -225,9 +243,59 @@ def external_inductance(f: Filament) -> float:
     _check_wire_resolves_arcs(f, "f")
     a2 = f.wire_radius**2
     lines, arcs = f.line_segments, f.arc_rows
-    return MU0 / (4 * np.pi) * (_segments.neumann_self_sum(lines, f.wire_radius)
-                                + 2 * _arcs.arcs_lines_sum(arcs, lines, a2)
-                                + _arcs.arcs_self_sum(arcs, a2))
+    own, arcs_lines, arcs_own = _sums(
+        ((_segments.neumann_self_sum, _segments.neumann_self_rows, (lines, f.wire_radius),
+          len(lines), None),
+         (_arcs.arcs_lines_sum, _arcs.arcs_lines_rows, (arcs, lines, a2), len(arcs),
+          len(lines)),
+         (_arcs.arcs_self_sum, _arcs.arcs_self_rows, (arcs, a2), len(arcs), None)),
+        f"inductance of {f.name}")
+    return MU0 / (4 * np.pi) * (own + 2 * arcs_lines + arcs_own)
+
+
+def _sums(sums, desc: str) -> list[float]:
+    """The value of each Neumann sum of ``sums``, in chunks of rows if they are large.
+
+    ``sums`` holds (one-call kernel, rows kernel, arguments, rows, width): the rows
+    kernel adds rows lo..hi to a running total; ``width`` is the pairs of each row, or
+    None for a triangle (row i of n pairs with itself and the n - 1 - i after it). Up
+    to :data:`CHUNK_PAIRS` pairs in all, each sum is one call of its kernel; above, the
+    rows go in the chunks of :func:`_row_chunks`, with a progress bar over the pairs.
+    """
+    sizes = [rows * width if width is not None else rows * (rows + 1) // 2
+             for *_, rows, width in sums]
+    if sum(sizes) <= CHUNK_PAIRS:
+        return [whole(*args) for whole, _, args, _, _ in sums]
+    bar = progress(None, desc, "pair", total=sum(sizes))
+    values = []
+    try:
+        for _, part, args, rows, width in sums:
+            total = 0.0
+            for lo, hi, pairs in _row_chunks(rows, width):
+                total = part(*args, lo, hi, total)
+                bar.update(pairs)
+            values.append(total)
+    finally:
+        bar.close()
+    return values
+
+
+def _row_chunks(rows: int, width: int | None) -> list[tuple[int, int, int]]:
+    """(lo, hi, pairs) of consecutive rows, about :data:`PAIRS_PER_CHUNK` pairs each.
+
+    A row starts a new chunk when the pairs before it reach the next multiple of
+    PAIRS_PER_CHUNK, so the chunks depend on ``rows`` and ``width`` alone (``width``
+    None: row i holds rows - i pairs). No chunks for a sum without pairs.
+    """
+    counts = (np.full(rows, width, dtype=np.int64) if width is not None
+              else rows - np.arange(rows, dtype=np.int64))
+    if rows == 0 or counts[0] == 0:
+        return []
+    before = np.concatenate([[0], np.cumsum(counts)])
+    block = before[:-1] // PAIRS_PER_CHUNK
+    edges = np.concatenate([[0], np.flatnonzero(np.diff(block)) + 1, [rows]])
+    return [(int(lo), int(hi), int(before[hi] - before[lo]))
+            for lo, hi in zip(edges[:-1], edges[1:], strict=True)]
 
 
 def internal_inductance(f: Filament, frequency=None):
@@ -336,10 +404,18 @@ def _neumann(a: Filament, b: Filament) -> float:
     if how is not None:
         mode, swap = how
         return _far.far_neumann(*((coil_b, coil_a) if swap else (coil_a, coil_b)), mode)
-    return (_segments.neumann_sum(a.line_segments, b.line_segments)
-            + _arcs.arcs_lines_sum(a.arc_rows, b.line_segments, 0.0)
-            + _arcs.arcs_lines_sum(b.arc_rows, a.line_segments, 0.0)
-            + _arcs.arcs_arcs_sum(a.arc_rows, b.arc_rows, 0.0))
+    lines_a, lines_b, arcs_a, arcs_b = a.line_segments, b.line_segments, a.arc_rows, b.arc_rows
+    lines, arcs_lines_b, arcs_lines_a, arcs = _sums(
+        ((_segments.neumann_sum, _segments.neumann_rows, (lines_a, lines_b), len(lines_a),
+          len(lines_b)),
+         (_arcs.arcs_lines_sum, _arcs.arcs_lines_rows, (arcs_a, lines_b, 0.0), len(arcs_a),
+          len(lines_b)),
+         (_arcs.arcs_lines_sum, _arcs.arcs_lines_rows, (arcs_b, lines_a, 0.0), len(arcs_b),
+          len(lines_a)),
+         (_arcs.arcs_arcs_sum, _arcs.arcs_arcs_rows, (arcs_a, arcs_b, 0.0), len(arcs_a),
+          len(arcs_b))),
+        f"mutual inductance of {a.name} and {b.name}")
+    return lines + arcs_lines_b + arcs_lines_a + arcs
 
 
 #: Each filament's (lines, arcs, delta) and bounding sphere, kept while it lives.
