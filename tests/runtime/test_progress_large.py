@@ -10,6 +10,7 @@ from wptskin.cli import main
 from wptskin.errors import InputError
 from wptskin.link.workload import (
     FIELD_PAIRS_PER_SECOND,
+    LINK_SECONDS,
     NEUMANN_PAIRS_PER_SECOND,
     workload,
 )
@@ -27,9 +28,10 @@ def test_the_counts_are_the_computations(kanada):
     total = sum(size.segments)
     assert size.inductance_pairs == total**2 / 2
     assert size.field_pairs == sum(s * n for s, n in zip(size.samples, size.segments, strict=True))
-    assert size.seconds == pytest.approx(size.inductance_pairs / NEUMANN_PAIRS_PER_SECOND
-                                         + 2 * size.field_pairs / FIELD_PAIRS_PER_SECOND,
-                                         rel=1e-12)
+    assert size.seconds == pytest.approx(LINK_SECONDS
+                                         + size.inductance_pairs / NEUMANN_PAIRS_PER_SECOND
+                                         + 2 * size.field_pairs / FIELD_PAIRS_PER_SECOND
+                                         + size.cross_section_seconds, rel=1e-12)
     assert not size.large  # the paper's design: a fraction of a second
 
 
