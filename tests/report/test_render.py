@@ -16,7 +16,7 @@ from wptskin.report.document import Document, FigureItem, Section, TextItem
 from wptskin.report.figure_worker import FigureRenderer, render_workers
 from wptskin.report.output import write_report
 from wptskin.report.pdf import render_pdf
-from wptskin.report.render import HTML_DPI, draw_pdf, pdf_layout, png
+from wptskin.report.render import HTML_DPI, PDF_DPI, draw_pdf, lay_out, placement, png
 
 matplotlib.use("Agg")
 
@@ -115,7 +115,7 @@ def test_worker_png_is_the_same_bytes_as_in_this_process(make, worker):
 
 @pytest.mark.parametrize("make", FIGURES)
 def test_frozen_layout_draws_the_pdf_geometry_of_a_fresh_layout(make, layouts_run, worker):
-    # Today's order in one process: the PNG, then the PDF with its own layout.
+    # In one process: the PNG, then the PDF laying the figure out again as the PNG did.
     here = make()
     png(here)
     expected = pdf_page(here)
@@ -132,15 +132,26 @@ def test_frozen_layout_draws_the_pdf_geometry_of_a_fresh_layout(make, layouts_ru
     assert type(there.get_layout_engine()) is type(here.get_layout_engine())  # restored
 
 
-def test_pdf_layout_differs_from_the_png_layout():
-    # Why the PNG's placement cannot simply be reused for the PDF: constrained layout
-    # measures text at the figure's dpi (110 for the PNG, 72 for the PDF).
-    fig = decorated()
-    png(fig)
-    at_png = positions(fig)
-    layout = pdf_layout(fig)
-    at_pdf = np.array([active for active, _ in layout.axes])
-    assert np.abs(at_pdf - at_png).max() > 1e-4
+def test_the_pdf_reuses_the_png_layout(layouts_run):
+    # Constrained layout measures text at the figure's dpi: laid out at the PDF's 72 dpi
+    # the figure would be placed differently from its PNG at 110, by less than 1 % of
+    # its size (the render module's note). The PDF uses the PNG's placement instead, so
+    # that each figure is laid out once.
+    at_110, at_72 = lay_out(decorated(), HTML_DPI), lay_out(decorated(), PDF_DPI)
+    shift = np.abs(np.array(at_72.axes) - np.array(at_110.axes))
+    assert 1e-4 < shift.max() < 0.01
+    drawn = decorated()
+    png(drawn)
+    handed_over = placement(drawn)
+    layouts_run["n"] = 0
+    # The same page from the placement handed over (the worker's way), from the figure's
+    # own last PNG, and from a figure never drawn (laid out as its PNG would be).
+    page = pdf_page(decorated(), handed_over)
+    assert layouts_run["n"] == 0
+    assert pdf_page(drawn) == page
+    assert layouts_run["n"] == 0
+    assert pdf_page(decorated()) == page
+    assert layouts_run["n"] == 1
 
 
 def test_warnings_in_the_worker_reach_the_caller(worker):
@@ -175,7 +186,7 @@ def test_no_worker_when_the_environment_says_zero(monkeypatch):
         pending = renderer.submit(plain())
         assert not pending.in_worker and pending.done() and renderer.workers == 0
         assert pending.result().png == png(plain())
-        assert pending.result().layout is None
+        assert pending.result().layout == lay_out(plain())
 
 
 def test_a_figure_that_cannot_be_pickled_is_rendered_here():
@@ -213,7 +224,7 @@ def test_a_worker_failure_renders_here(worker):
     pending = worker.submit(figure)
     assert pending.in_worker
     rendering = pending.result()  # the worker raised ValueError; rendered here instead
-    assert rendering.png == png(plain()) and rendering.layout is None
+    assert rendering.png == png(plain()) and rendering.layout == lay_out(plain())
     assert worker.workers == 1  # and the worker is still there for the next figures
     assert worker.submit(plain()).result().layout is not None
 

@@ -2,11 +2,12 @@
 
 :class:`FigureRenderer` renders the PNGs of submitted figures in one worker process
 (:func:`wptskin.runtime.pool.pool_context`), so that the caller can compute the next
-section meanwhile; the worker also works out each figure's layout as the PDF will draw
-it (:func:`~wptskin.report.render.pdf_layout`). :meth:`~FigureRenderer.submit` a figure
-as soon as it is finished, take :meth:`PendingRendering.result` when it is needed. It
-falls back to this process when the pool cannot start, when a figure cannot be pickled,
-or when ``WPTSKIN_RENDER_WORKERS=0``; the bytes are the same either way.
+section meanwhile; the worker also sends back the placement the PNG's layout gave
+each figure, which the PDF reuses (:func:`~wptskin.report.render.placement`).
+:meth:`~FigureRenderer.submit` a figure as soon as it is finished, take
+:meth:`PendingRendering.result` when it is needed. It falls back to this process when
+the pool cannot start, when a figure cannot be pickled, or when
+``WPTSKIN_RENDER_WORKERS=0``; the bytes are the same either way.
 
 A caller that also streams its sections (:meth:`~FigureRenderer.start_pdf`,
 :meth:`~FigureRenderer.add_pdf_section`, :meth:`~FigureRenderer.finish_pdf`) has the
@@ -45,7 +46,7 @@ from wptskin.report.render import (
     Rendering,
     layout_freezable,
     needs_layout,
-    pdf_layout,
+    placement,
     png,
 )
 
@@ -81,7 +82,7 @@ def _render_pickled(data: bytes, dpi: float, layout: bool,
         warnings.simplefilter("always")
         figure = pickle.loads(data)
         image = png(figure, dpi)
-        placed = pdf_layout(figure) if layout else None
+        placed = placement(figure) if layout else None
     _KEPT[token] = (figure, placed)
     _draw_ready()
     return Rendering(png=image, layout=placed), _said(caught)
@@ -232,7 +233,8 @@ class PendingRendering:
 
     def _render_here(self) -> None:
         try:
-            self._result = Rendering(png=png(self._figure, self._dpi))
+            image = png(self._figure, self._dpi)
+            self._result = Rendering(png=image, layout=placement(self._figure))
         except Exception as err:  # noqa: BLE001 - raised by result(), where it is wanted
             self._error = err
 
@@ -250,14 +252,14 @@ class PendingRendering:
         """Render the figure here if the worker has not started it; whether it was.
 
         With ``layout``, the PDF layout too, as the worker would have
-        (:func:`~wptskin.report.render.pdf_layout` after the PNG).
+        (:func:`~wptskin.report.render.placement` after the PNG).
         """
         if self._future is None or not self._future.cancel():
             return False
         self._future = None
         try:
             image = png(self._figure, self._dpi)
-            self._result = Rendering(png=image, layout=pdf_layout(self._figure)
+            self._result = Rendering(png=image, layout=placement(self._figure)
                                      if layout else None)
         except Exception as err:  # noqa: BLE001 - raised by result(), where it is wanted
             self._error = err
@@ -298,7 +300,8 @@ class FigureRenderer:
     dpi : float, optional
         The PNGs' resolution [dots per inch].
     pdf_layout : bool, optional
-        Whether the worker also lays each figure out for the PDF (:func:`pdf_layout`).
+        Whether each rendering carries the figure's placement for the PDF
+        (:func:`~wptskin.report.render.placement`).
     workers : int or None, optional
         Worker processes (:func:`render_workers`): None reads ``WPTSKIN_RENDER_WORKERS``
         (default 1 where it starts at once, else 0); 0 renders in this process, at

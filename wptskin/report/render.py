@@ -1,15 +1,16 @@
 """The report's figures drawn: as PNG bytes, and into a PDF page with a frozen layout.
 
 A report shows each figure twice: as a PNG in the HTML page and as vector graphics in
-the PDF. The figure worker (:mod:`wptskin.report.figure_worker`) renders the PNGs in
-another process and works out each figure's layout as the PDF will draw it
-(:func:`pdf_layout`), so that the PDF's drawing need not.
+the PDF, both with one layout, the one the PNG computes at :data:`HTML_DPI`. The figure
+worker (:mod:`wptskin.report.figure_worker`) renders the PNGs in another process and
+sends back each figure's placement, so that the PDF's drawing runs no layout of its own.
 
 - :func:`png` draws a figure as PNG bytes, in this process.
-- :func:`pdf_layout` is a figure's layout as its PDF drawing would compute it, and
-  :func:`frozen_layout` draws a figure with such a layout instead of laying it out.
+- :func:`placement` is the placement a figure's last layout gave it, :func:`lay_out`
+  computes one, and :func:`frozen_layout` draws a figure with a placement instead of
+  laying it out.
 - :func:`draw_pdf` draws a figure into the current page of a matplotlib ``PdfFile``, with
-  the layout a :class:`Rendering` carries when there is one.
+  the placement a :class:`Rendering` carries when there is one.
 
 Examples
 --------
@@ -24,6 +25,7 @@ from __future__ import annotations
 
 import io
 import logging
+import weakref
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from dataclasses import dataclass
@@ -34,7 +36,7 @@ from matplotlib.backends.backend_pdf import PdfFile, RendererPdf
 from matplotlib.figure import Figure
 from matplotlib.layout_engine import ConstrainedLayoutEngine
 
-__all__ = ["HTML_DPI", "PDF_DPI", "png", "Rendering", "PdfLayout", "pdf_layout",
+__all__ = ["HTML_DPI", "PDF_DPI", "png", "Rendering", "PdfLayout", "placement", "lay_out",
            "frozen_layout", "draw_pdf", "needs_layout", "layout_freezable"]
 
 logger = logging.getLogger(__name__)
@@ -48,6 +50,10 @@ PDF_DPI = 72
 # The figure-level texts that constrained layout places (matplotlib's attribute names).
 _SUPER_TEXTS = ("_suptitle", "_supxlabel", "_supylabel")
 
+# The placement each figure's last PNG gave it, for its PDF drawing (draw_pdf). Laying a
+# figure out again would not give it back: its ticks, and so its margins, follow its size.
+_PLACED: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
+
 
 def png(figure: Figure, dpi: float = HTML_DPI) -> bytes:
     """The figure as PNG bytes, drawn in this process.
@@ -55,7 +61,8 @@ def png(figure: Figure, dpi: float = HTML_DPI) -> bytes:
     Parameters
     ----------
     figure : matplotlib.figure.Figure
-        The figure; drawn as it is (its layout engine runs).
+        The figure; drawn as it is (its layout engine runs). The placement the layout
+        gives it is kept for its PDF drawing (:func:`draw_pdf`).
     dpi : float, optional
         Resolution [dots per inch].
 
@@ -66,6 +73,9 @@ def png(figure: Figure, dpi: float = HTML_DPI) -> bytes:
     """
     buf = io.BytesIO()
     figure.savefig(buf, format="png", dpi=dpi)
+    drawn = placement(figure)
+    if drawn is not None:
+        _PLACED[figure] = drawn
     return buf.getvalue()
 
 
@@ -105,18 +115,10 @@ def needs_layout(figure: Figure) -> bool:
     return figure.get_layout_engine() is not None and bool(figure.axes)
 
 
-def pdf_layout(figure: Figure) -> PdfLayout | None:
-    """Lay the figure out as its PDF drawing would, and return the placement.
+def placement(figure: Figure) -> PdfLayout | None:
+    """The placement the figure's last layout gave its parts (no layout is run).
 
-    The PDF draws at :data:`PDF_DPI`; constrained layout measures text at the figure's
-    dpi, so this layout differs slightly from the PNG's (by up to about 1 % of the
-    figure's size): it is computed here as ``Figure.draw`` would compute it at that dpi,
-    from the figure's current state.
-
-    Parameters
-    ----------
-    figure : matplotlib.figure.Figure
-        The figure (its positions are changed, as a draw would change them).
+    After :func:`png` this is the PNG's layout, which the PDF reuses (:func:`draw_pdf`).
 
     Returns
     -------
@@ -126,20 +128,45 @@ def pdf_layout(figure: Figure) -> PdfLayout | None:
     """
     if not needs_layout(figure) or not layout_freezable(figure):
         return None
-    dpi = figure.dpi
-    figure.dpi = PDF_DPI
-    try:
-        figure.get_layout_engine().execute(figure)
-    except ValueError:
-        pass  # as Figure.draw: the draw goes on with the positions as they are
-    finally:
-        figure.dpi = dpi
     axes = tuple((_points(ax._position), _points(ax._originalPosition))
                  for ax in figure.axes)
     texts = tuple(None if (text := getattr(figure, name)) is None
                   else (tuple(text.get_position()), text.get_verticalalignment())
                   for name in _SUPER_TEXTS)
     return PdfLayout(axes=axes, texts=texts)
+
+
+def lay_out(figure: Figure, dpi: float = HTML_DPI) -> PdfLayout | None:
+    """Lay the figure out as a PNG drawing at ``dpi`` would, and return the placement.
+
+    Constrained layout measures text at the figure's dpi, so the placement depends on it
+    slightly (by up to about 1 % of the figure's size between 72 and 110 dpi). Both of a
+    report's drawings of a figure use the placement at :data:`HTML_DPI`, which its PNG
+    computes anyway: the PDF is then drawn without a layout of its own.
+
+    Parameters
+    ----------
+    figure : matplotlib.figure.Figure
+        The figure (its positions are changed, as a draw would change them).
+    dpi : float, optional
+        The resolution text is measured at [dots per inch].
+
+    Returns
+    -------
+    PdfLayout or None
+        As :func:`placement`.
+    """
+    if not needs_layout(figure) or not layout_freezable(figure):
+        return None
+    old = figure.dpi
+    figure.dpi = dpi
+    try:
+        figure.get_layout_engine().execute(figure)
+    except ValueError:
+        pass  # as Figure.draw: the draw goes on with the positions as they are
+    finally:
+        figure.dpi = old
+    return placement(figure)
 
 
 def _points(bbox) -> tuple:
@@ -189,8 +216,10 @@ def draw_pdf(file: PdfFile, figure: Figure, layout: PdfLayout | None = None,
     figure : matplotlib.figure.Figure
         The figure; its dpi is restored afterwards.
     layout : PdfLayout or None, optional
-        The figure's layout at :data:`PDF_DPI` (:func:`pdf_layout`), so that the draw need
-        not run the layout engine; None runs it.
+        The figure's placement from its PNG (:func:`placement`), so that the draw need
+        not run the layout engine; None takes the placement of the figure's last
+        :func:`png` in this process, or lays it out as a PNG would (:func:`lay_out` at
+        :data:`HTML_DPI`) if it has none: the page is the same either way.
     then : callable, optional
         Called with the PDF renderer after the figure is drawn, to draw more on top.
     """
@@ -201,6 +230,8 @@ def draw_pdf(file: PdfFile, figure: Figure, layout: PdfLayout | None = None,
         file.width, file.height = width, height
         vector = RendererPdf(file, dpi, height, width)
         renderer = MixedModeRenderer(figure, width, height, dpi, vector)
+        if layout is None:
+            layout = _PLACED.get(figure) or lay_out(figure)
         with frozen_layout(figure, layout):
             figure.draw(renderer)
         if then is not None:
@@ -222,9 +253,9 @@ class Rendering:
     png : bytes
         The PNG file's contents.
     layout : PdfLayout or None
-        The figure's layout as its PDF drawing would compute it after the PNG was drawn
-        (:func:`pdf_layout`), when it was rendered in a worker; None when it was rendered
-        in this process (the figure itself then carries the state the PDF needs).
+        The placement the PNG's layout gave the figure (:func:`placement`), for its PDF
+        drawing; None when it has none that :class:`PdfLayout` holds, or when it was not
+        asked for.
     """
 
     png: bytes
