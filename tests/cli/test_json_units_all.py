@@ -6,14 +6,20 @@ tests/cli/test_json_units.py walks most commands on the paper's design and on
 ``metal`` on those with ``[[metal]]``, and the commands left out there: ``study`` (its
 tables are formatted cells such as ``"2.874 µH"``, each checked as a JSON value with its
 unit), ``metal --study pipe`` and ``ferrite``, ``report``, ``optimise``, ``synthesize``,
-``budget --netlist`` and ``--spice`` (skipped without ngspice) and ``cache clear``. Slow
-studies run on fewer points (the pipe on one radius and height, the ferrite with one sheet,
-the optimiser for one generation, one synthetic file): the units do not depend on how
-many rows there are. Every unit is checked by tests/cli/conftest.py's ``units_check``:
-it parses with pint, is "rad" only for an angle, "1" (or "%") for a fraction, has the
-dimension its key names, and every number has a unit and a plausible magnitude for it.
-The designs' coils and calibration fits come from the session's disk cache when another
-test computed them first (the fitted design's fit alone is 6 s of CPU when cold).
+``budget --netlist`` and ``--spice`` (skipped without ngspice) and ``cache clear``.
+
+Slow studies run on fewer points (the pipe on one radius and height, the ferrite with one
+sheet, the optimiser for one generation, the distance study on two of its distances, the
+SPICE transient settled over 150 periods instead of 600) and the model on fewer
+frequencies (the fitted design's fit and the measurement study's overlays on every tenth
+frequency of their files, one synthetic file on every tenth of its 101): the units do not
+depend on how many rows, frequencies or periods there are. The fit on all 101 frequencies
+was most of this file's time (10-35 s of CPU of its 25-57; on 11, 1-3 s).
+
+Every unit is checked by tests/cli/conftest.py's ``units_check``: it parses with pint, is
+"rad" only for an angle, "1" (or "%") for a fraction, has the dimension its key names, and
+every number has a unit and a plausible magnitude for it. The designs' coils come from the
+session's disk cache when another test computed them first.
 """
 
 import functools
@@ -44,6 +50,26 @@ WALKED = {"check", "inductance", "link", "geometry", "field", "posture", "metal"
 STUDIES = ("summary", "coils", "distance", "bending", "measurements", "power")
 
 
+@pytest.fixture()
+def fewer_measured_points(monkeypatch):
+    """Every measurement a design reads (its ``[calibration.fit]``'s, the study's overlays)
+    keeps every tenth frequency: the model is evaluated at 11 instead of 101."""
+    import dataclasses
+
+    from wptskin.measure import calibrate
+
+    read = calibrate.measurement_setup
+
+    def every_tenth(*args, **kwargs):
+        setup = read(*args, **kwargs)
+        m = setup.measurement
+        assert len(m.frequency) > 20  # still a band of frequencies to fit
+        return dataclasses.replace(setup, measurement=dataclasses.replace(
+            m, network=m.network[::10], frequency=m.frequency[::10].copy()))
+
+    monkeypatch.setattr(calibrate, "measurement_setup", every_tenth)
+
+
 def _run(args, capsys) -> dict:
     assert main([*args, "--json"]) == 0, capsys.readouterr().err
     return json.loads(capsys.readouterr().out)
@@ -56,7 +82,7 @@ def test_every_command_is_walked():
 
 
 @pytest.mark.parametrize("design", DESIGNS, ids=lambda p: p.stem)
-def test_every_shipped_design(design, capsys, units_check):
+def test_every_shipped_design(design, capsys, units_check, fewer_measured_points):
     """check, inductance and link (and metal with [[metal]]) on each shipped design."""
     from wptskin.iotools import read_design
 
@@ -68,8 +94,13 @@ def test_every_shipped_design(design, capsys, units_check):
         assert units_check.checked_units(data, f"{design.stem} {command[0]}") > 0
 
 
-def test_study_tables_say_their_units(kanada_path, capsys, units_check):
+def test_study_tables_say_their_units(kanada_path, capsys, units_check, monkeypatch,
+                                     fewer_measured_points):
     """Each study's printed tables: every quantity cell's unit fits its row."""
+    from wptskin import studies
+
+    distances = studies.distance_values  # two rows make the table as four do
+    monkeypatch.setattr(studies, "distance_values", lambda design: distances(design)[:2])
     for name in STUDIES:
         data = _run(["study", str(kanada_path), name], capsys)
         assert units_check.checked_units(data, name) == 0  # tables of text, no SI numbers
@@ -115,8 +146,10 @@ def test_pipe_ferrite_report_optimise_synthesize_budget_cache(
     assert data["sensitivity"][0]["units"] == {
         "value": "m", "minus": "m", "plus": "m", "objective": "1", "objective_minus": "1",
         "objective_plus": "1", "slope": "1/m"}
-    every = synthetic.paper_experiments
+    every = synthetic.paper_experiments  # one file, at every tenth of its 101 frequencies
     monkeypatch.setattr(synthetic, "paper_experiments", lambda *a, **k: every(*a, **k)[:1])
+    monkeypatch.setattr(synthetic, "write_synthetic", functools.partial(
+        synthetic.write_synthetic, frequency=synthetic.SYNTHETIC_FREQUENCIES[::10].copy()))
     data = _run(["synthesize", metal, "-o", str(tmp_path / "synthetic")], capsys)
     assert len(data["written"]) == 1
     assert units_check.checked_units(data, "synthesize") == 0  # paths only, no numbers
@@ -128,7 +161,12 @@ def test_pipe_ferrite_report_optimise_synthesize_budget_cache(
 
 
 @pytest.mark.skipif(not ngspice_available(), reason="ngspice is not installed")
-def test_budget_spice_says_its_units(kanada_path, capsys, units_check):
+def test_budget_spice_says_its_units(kanada_path, capsys, units_check, monkeypatch):
+    from wptskin.power import spice
+
+    # 150 periods settle the shipped design's chain (no drift warning) as 600 do
+    monkeypatch.setattr(spice, "compare_with_spice", functools.partial(
+        spice.compare_with_spice, settle_periods=150, average_periods=4))
     data = _run(["budget", str(kanada_path), "--spice"], capsys)
     assert units_check.checked_units(data, "budget --spice") > 0
     assert {row["unit"] for row in data["spice"]} == {"W", "V"}
