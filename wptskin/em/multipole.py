@@ -35,8 +35,9 @@ t = c_i - c_j, the incident coefficients of all wires satisfy one linear system,
     Q_i = B^Q_i + sum_{j != i} conj(H_ij) Gamma_j P_j,
     H_ij[n, m] = binom(m + n - 1, n) (-1)^n (a_i / t_ij)^n (a_j / t_ij)^m,
 
-truncated at the multipole order M and solved with :func:`numpy.linalg.solve`. The
-time-averaged power per unit length that enters wire i through its surface (Poynting) is
+truncated at the multipole order M and solved with :func:`numpy.linalg.solve`, with BLAS
+limited to one thread (:func:`one_blas_thread`). The time-averaged power per unit length
+that enters wire i through its surface (Poynting) is
 
     P'_i = Re(Z'_i) |I_i|^2 / 2 - (2 pi omega / mu0) sum_{n=1}^{M} n Im(Gamma_in)
            (|P_in|^2 + |Q_in|^2)                                             [W/m],
@@ -79,9 +80,11 @@ array([1.1759, 1.1759])
 from __future__ import annotations
 
 import warnings
+from functools import lru_cache
 
 import numpy as np
 from scipy.special import comb, jve
+from threadpoolctl import ThreadpoolController
 
 from wptskin import _validate
 from wptskin.constants import MU0
@@ -89,7 +92,8 @@ from wptskin.em.skin import internal_impedance_per_length
 from wptskin.errors import InputError, WptskinWarning
 
 __all__ = ["parallel_wire_losses", "parallel_wire_resistance", "multipole_order",
-           "reflection_coefficients", "loss_forms", "MAX_ORDER", "ORDER_TOLERANCE"]
+           "reflection_coefficients", "loss_forms", "one_blas_thread", "MAX_ORDER",
+           "ORDER_TOLERANCE"]
 
 #: The largest multipole order used; a geometry that would need more (wires all but
 #: touching in a strong skin effect) is solved at this order with a warning.
@@ -103,6 +107,37 @@ _BLOCK = 3_000_000
 
 
 # --- level 1: kernels on SI arrays, no validation ---------------------------------------
+
+@lru_cache(maxsize=1)
+def _blas_controller() -> ThreadpoolController:
+    """The BLAS libraries loaded in this process, found once (about 1 ms)."""
+    return ThreadpoolController()
+
+
+def one_blas_thread():
+    """A context in which the BLAS libraries run one thread each.
+
+    The cross-section solves are many small dense systems (2 N M unknowns, a few hundred,
+    for a handful of frequencies at a time): OpenBLAS's threads (one a core by default)
+    start, synchronise and spin-wait for each, which costs more than they save. Measured
+    on a shared two-core machine: a batch of 7 systems of 420 unknowns took 1.09 s instead
+    of 0.034 s while other work kept both cores busy, the shipped design's cross-section
+    solves 5.3 s instead of 0.3 s; idle, one thread was as fast within 20 % and used less
+    CPU. The libraries are found once per process (numpy's BLAS is loaded with numpy), so
+    entering the context costs about 20 us, not the 1 ms of a fresh
+    ``threadpoolctl.threadpool_limits``; the previous limits come back on exit. The limit
+    is per process: another thread's BLAS calls meanwhile run single-threaded too.
+
+    Examples
+    --------
+    >>> from threadpoolctl import threadpool_info
+    >>> with one_blas_thread():
+    ...     print({lib["num_threads"] for lib in threadpool_info()
+    ...            if lib["user_api"] == "blas"} <= {1})
+    True
+    """
+    return _blas_controller().limit(limits=1, user_api="blas")
+
 
 def _bessel_ratios(x, count: int):
     """r_m = J_m(x) / J_{m-1}(x) for m = 1 ... count, shape x.shape + (count,).
@@ -250,6 +285,14 @@ def loss_forms(z, radius, conductivity, relative_permeability, frequency, curren
     order : int
         The multipole order used.
     """
+    with one_blas_thread():  # many small solves: threads cost more than they save
+        return _loss_forms(z, radius, conductivity, relative_permeability, frequency,
+                           currents, fields, order, tol)
+
+
+def _loss_forms(z, radius, conductivity, relative_permeability, frequency, currents, fields,
+                order, tol):
+    """:func:`loss_forms`, with the BLAS threads as they are."""
     omega = 2 * np.pi * frequency
     ka = radius * np.sqrt(-1j * omega[:, None] * MU0 * relative_permeability * conductivity)
     if order is not None:
@@ -273,7 +316,7 @@ def loss_forms(z, radius, conductivity, relative_permeability, frequency, curren
     if not np.all(tail < tol):
         warnings.warn(f"the wires are so close that the multipole series needs more than "
                       f"{MAX_ORDER} orders; the losses are good to about "
-                      f"{float(np.max(tail)):.1g} only", WptskinWarning, stacklevel=3)
+                      f"{float(np.max(tail)):.1g} only", WptskinWarning, stacklevel=4)
     return forms, order
 
 
