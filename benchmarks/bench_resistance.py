@@ -7,7 +7,9 @@ cross-sections not seen before), a first call on a new filament whose cross-sect
 already solved (a sweep point with another width or length), and a repeated call; then a
 multipole solve of the RX cross-section alone, and ``Link.resistance`` over 201
 frequencies in the ISM band. Ratios within one run are what count: the machine is shared.
-Set OPENBLAS_NUM_THREADS=1 on a busy machine (small dense solves lose to thread start-up).
+The cross-section solves limit BLAS to one thread themselves
+(:func:`wptskin.em.multipole.one_blas_thread`: their small dense solves lose to thread
+start-up and spin-waiting), so OPENBLAS_NUM_THREADS need not be set by hand.
 """
 
 from __future__ import annotations
