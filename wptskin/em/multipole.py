@@ -128,6 +128,11 @@ def one_blas_thread():
     ``threadpoolctl.threadpool_limits``; the previous limits come back on exit. The limit
     is per process: another thread's BLAS calls meanwhile run single-threaded too.
 
+    Returns
+    -------
+    threadpoolctl's limiter
+        A context manager: ``with one_blas_thread(): ...``.
+
     Examples
     --------
     >>> from threadpoolctl import threadpool_info
