@@ -11,10 +11,12 @@ unit), ``metal --study pipe`` and ``ferrite``, ``report``, ``optimise``, ``synth
 Slow studies run on fewer points (the pipe on one radius and height, the ferrite with one
 sheet, the optimiser for one generation, the distance study on two of its distances, the
 SPICE transient settled over 150 periods instead of 600) and the model on fewer
-frequencies (the fitted design's fit and the measurement study's overlays on every tenth
-frequency of their files, one synthetic file on every tenth of its 101): the units do not
-depend on how many rows, frequencies or periods there are. The fit on all 101 frequencies
-was most of this file's time (10-35 s of CPU of its 25-57; on 11, 1-3 s).
+frequencies (every link's band check on 5 instead of 31; the fitted design's fit and the
+measurement study's overlays on every tenth frequency of their files; one synthetic file
+on every tenth of its 101): the units do not depend on how many rows, frequencies or
+periods there are. The fit on all 101 frequencies was the largest part of this file's
+time (1.5 s in 17 on an idle machine, 10-35 s in 30-77 while other work kept the cores
+busy; on 11 frequencies 0.6-1 s).
 
 Every unit is checked by tests/cli/conftest.py's ``units_check``: it parses with pint, is
 "rad" only for an angle, "1" (or "%") for a fraction, has the dimension its key names, and
@@ -48,6 +50,16 @@ WALKED = {"check", "inductance", "link", "geometry", "field", "posture", "metal"
 #: ``posture --gait`` and ``optimise``, walked there (each takes seconds as a study);
 #: "geometry" has figures only.
 STUDIES = ("summary", "coils", "distance", "bending", "measurements", "power")
+
+
+@pytest.fixture(autouse=True)
+def fewer_band_points(monkeypatch):
+    """Every link's band check scans 5 frequencies instead of 31 (its worst and where
+    keep their keys and units)."""
+    from wptskin.link import summary
+
+    assert summary.BAND_POINTS > 5
+    monkeypatch.setattr(summary, "BAND_POINTS", 5)
 
 
 @pytest.fixture()
