@@ -4,14 +4,18 @@ OpenBLAS's default of one thread a core made the many small dense solves of
 :mod:`wptskin.em.multipole` many times slower on a busy machine; :func:`loss_forms` limits
 BLAS to one thread around them (threadpoolctl). These tests spy on the BLAS thread count
 inside every ``numpy.linalg.solve`` of the solves, check that the caller's limit comes
-back afterwards, and compare the losses against a reference computed here with the
-threads left as they are.
+back afterwards (also when nested or held by two threads), and compare the losses against
+a reference computed here with the threads left as they are; the same for the half-space
+quadrature's products (:mod:`wptskin.em._halfspace_kernel`).
 """
 
 import contextlib
+import threading
+import types
 
 import numpy as np
 import pytest
+from scipy import special
 from threadpoolctl import threadpool_info, threadpool_limits
 
 from wptskin.em import ac_resistance, multipole
@@ -90,3 +94,53 @@ def test_results_match_a_reference_with_the_threads_unrestricted(monkeypatch, so
     assert np.max(np.abs(limited - reference)) <= 1e-15 * scale
     np.testing.assert_allclose(resistance, reference_resistance, rtol=1e-15, atol=0)
     assert np.all(reference_resistance > 0) and scale > 0
+
+
+def test_nested_and_concurrent_limits_restore_the_callers_limit():
+    # A thread that enters and leaves while this one holds the limit must not lift it
+    # (the first to enter sets it, the last to leave restores the caller's), and nested
+    # uses leave it in place until the outermost ends
+    seen = {}
+
+    def enter_and_leave():
+        with multipole.one_blas_thread():
+            pass
+
+    with threadpool_limits(2, user_api="blas"):
+        outer = blas_threads()
+        with multipole.one_blas_thread():
+            with multipole.one_blas_thread():
+                seen["nested"] = blas_threads()
+            seen["inner left"] = blas_threads()
+            other = threading.Thread(target=enter_and_leave)
+            other.start()
+            other.join(10)
+            seen["other thread left"] = blas_threads()
+        seen["all left"] = blas_threads()
+    assert seen == {"nested": {1}, "inner left": {1}, "other thread left": {1},
+                    "all left": outer}
+
+
+def test_halfspace_quadrature_runs_with_one_blas_thread_and_gives_the_same_values(
+        monkeypatch):
+    # Remainder.direct's products of Bessel tables and weights (hundreds per study)
+    import wptskin.em._halfspace_kernel as kernel
+
+    seen = []
+
+    def j0(x):
+        seen.append(blas_threads())
+        return special.j0(x)
+
+    remainder = kernel.Remainder(2 * np.pi * 6.78e6, np.array([2e-3]), np.array([5.8e7]),
+                                 np.array([1.0]), 0.0, rho_max=0.15)
+    rho = np.linspace(0.0, 0.15, 3000)  # [m]
+    monkeypatch.setattr(kernel, "special", types.SimpleNamespace(j0=j0))
+    with threadpool_limits(2, user_api="blas"):
+        limited = remainder.direct(rho, 0.02)
+        assert seen and all(threads == {1} for threads in seen), seen
+        monkeypatch.setattr(kernel, "one_blas_thread", contextlib.nullcontext)
+        reference = remainder.direct(rho, 0.02)
+    # 1e-15 of the largest value: threads could only reorder the sums of the products
+    scale = np.max(np.abs(reference))
+    assert scale > 0 and np.max(np.abs(limited - reference)) <= 1e-15 * scale

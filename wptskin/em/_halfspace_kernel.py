@@ -22,6 +22,7 @@ import numpy as np
 from scipy import special
 
 from wptskin.em._halfspace_layers import stack_reflection
+from wptskin.em.multipole import one_blas_thread
 
 __all__ = ["Remainder", "remainder_sum", "pair_sums"]
 
@@ -166,8 +167,9 @@ class Remainder:
         g = (stack_reflection(lam, *self.args) - self.split) * (w * np.exp(-lam * height))
         out = np.empty(rho.size, dtype=complex)
         step = max(1, _CHUNK // lam.size)
-        for s in range(0, rho.size, step):
-            out[s:s + step] = special.j0(np.outer(rho[s:s + step], lam)) @ g
+        with one_blas_thread():  # hundreds of these products: threads cost, not help
+            for s in range(0, rho.size, step):
+                out[s:s + step] = special.j0(np.outer(rho[s:s + step], lam)) @ g
         return out
 
     def _build(self, height: float, rho_max: float) -> _Table:

@@ -79,8 +79,8 @@ array([1.1759, 1.1759])
 
 from __future__ import annotations
 
+import threading
 import warnings
-from functools import lru_cache
 
 import numpy as np
 from scipy.special import comb, jve
@@ -108,13 +108,43 @@ _BLOCK = 3_000_000
 
 # --- level 1: kernels on SI arrays, no validation ---------------------------------------
 
-@lru_cache(maxsize=1)
-def _blas_controller() -> ThreadpoolController:
-    """The BLAS libraries loaded in this process, found once (about 1 ms)."""
-    return ThreadpoolController()
+class _OneBlasThread:
+    """The process's one-BLAS-thread limit, shared by nested and concurrent users.
+
+    BLAS thread counts are per process, so a limit entered by two threads at once must
+    not be restored by the first to leave: the first to enter sets it, the last to leave
+    restores what was there before (a count under a lock). The BLAS libraries are found
+    once, on first use (about 1 ms; numpy's BLAS is loaded with numpy).
+    """
+
+    def __init__(self):
+        self._lock = threading.Lock()
+        self._depth = 0
+        self._limiter = None
+        self._controller = None
+
+    def __enter__(self):
+        with self._lock:
+            if self._depth == 0:
+                if self._controller is None:
+                    self._controller = ThreadpoolController()
+                self._limiter = self._controller.limit(limits=1, user_api="blas")
+            self._depth += 1
+        return self
+
+    def __exit__(self, *exc):
+        with self._lock:
+            self._depth -= 1
+            if self._depth == 0:
+                self._limiter.restore_original_limits()
+                self._limiter = None
+        return False
 
 
-def one_blas_thread():
+_ONE_BLAS_THREAD = _OneBlasThread()
+
+
+def one_blas_thread() -> _OneBlasThread:
     """A context in which the BLAS libraries run one thread each.
 
     The cross-section solves are many small dense systems (2 N M unknowns, a few hundred,
@@ -123,15 +153,16 @@ def one_blas_thread():
     on a shared two-core machine: a batch of 7 systems of 420 unknowns took 1.09 s instead
     of 0.034 s while other work kept both cores busy, the shipped design's cross-section
     solves 5.3 s instead of 0.3 s; idle, one thread was as fast within 20 % and used less
-    CPU. The libraries are found once per process (numpy's BLAS is loaded with numpy), so
-    entering the context costs about 20 us, not the 1 ms of a fresh
-    ``threadpoolctl.threadpool_limits``; the previous limits come back on exit. The limit
-    is per process: another thread's BLAS calls meanwhile run single-threaded too.
+    CPU. Entering the context costs about 10 us (the libraries are found once per
+    process), not the 1 ms of a fresh ``threadpoolctl.threadpool_limits``; nested and
+    concurrent uses share one limit, and the limits from before the first come back when
+    the last leaves. The limit is per process: other threads' BLAS calls meanwhile run
+    single-threaded too.
 
     Returns
     -------
-    threadpoolctl's limiter
-        A context manager: ``with one_blas_thread(): ...``.
+    context manager
+        ``with one_blas_thread(): ...``.
 
     Examples
     --------
@@ -141,7 +172,7 @@ def one_blas_thread():
     ...            if lib["user_api"] == "blas"} <= {1})
     True
     """
-    return _blas_controller().limit(limits=1, user_api="blas")
+    return _ONE_BLAS_THREAD
 
 
 def _bessel_ratios(x, count: int):
