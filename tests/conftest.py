@@ -227,3 +227,40 @@ def terminal(monkeypatch):
         return stream
 
     return install
+
+
+@pytest.fixture()
+def make_read_only():
+    """``make_read_only(folder)`` makes a folder and all in it unwritable, even for root.
+
+    Not root: ``chmod a-w``. Root writes through permissions, so its folder gets the
+    immutable attribute (``chattr +i``), which binds root too; returns False where that
+    is not possible (no chattr, or no CAP_LINUX_IMMUTABLE): the test then skips. Every
+    folder is made writable again at teardown, so that tmp_path can be removed.
+    """
+    import shutil
+    import subprocess
+
+    done = []
+
+    def apply(folder: Path) -> bool:
+        paths = [folder, *folder.rglob("*")]
+        if os.geteuid() != 0:
+            for path in paths:
+                path.chmod(path.stat().st_mode & ~0o222)
+            done.append(("chmod", paths))
+            return True
+        chattr = shutil.which("chattr")
+        if chattr is None or subprocess.run([chattr, "-R", "+i", str(folder)],
+                                            capture_output=True).returncode != 0:
+            return False
+        done.append(("chattr", folder))
+        return os.access(folder, os.W_OK) is False
+
+    yield apply
+    for kind, what in reversed(done):
+        if kind == "chattr":
+            subprocess.run(["chattr", "-R", "-i", str(what)], check=True)
+        else:
+            for path in what:
+                path.chmod(path.stat().st_mode | 0o200)

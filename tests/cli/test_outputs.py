@@ -7,7 +7,6 @@ foresee is one line too, and Ctrl-C is "interrupted", exit 130.
 """
 
 import argparse
-import os
 from pathlib import Path
 
 import pytest
@@ -23,15 +22,13 @@ TOUCHSTONE = str(ROOT / "measurements" / "wpt-tools_sample.s2p")
 
 
 @pytest.fixture
-def places(tmp_path):
-    """A folder, a file, and (unless root, who writes anywhere) a read-only folder."""
+def places(tmp_path, make_read_only):
+    """A folder, a file, and a read-only folder (None where root cannot make one)."""
     (tmp_path / "folder").mkdir()
     (tmp_path / "file").write_text("x")
     read_only = tmp_path / "read_only"
     read_only.mkdir()
-    read_only.chmod(0o555)
-    yield tmp_path
-    read_only.chmod(0o755)
+    return tmp_path, make_read_only(read_only)
 
 
 @pytest.fixture
@@ -93,8 +90,9 @@ CASES = [  # (argv before the path, option, the path under places, the fault)
                          ids=[f"{c[0][0]} {c[1]} {c[2]}" for c in CASES])
 def test_a_bad_output_path_is_one_line_before_any_work(argv, option, where, fault, places,
                                                        never_run, capsys):
-    if where.startswith("read_only") and os.geteuid() == 0:
-        pytest.skip("root writes into a read-only folder: nothing to refuse")
+    places, read_only = places
+    if where.startswith("read_only") and not read_only:
+        pytest.skip("root without chattr +i: no read-only folder to refuse")
     path = places / where
     blocker = places / where.split("/")[0]
     assert main([*argv, str(path)]) == 1
@@ -122,36 +120,25 @@ def test_every_output_option_of_the_parser_is_checked():
         assert given == checked, name
 
 
-def test_a_read_only_place_is_refused_for_root_too(tmp_path):
-    """As root os.access answers for a read-only file system: a real read-only mount."""
-    import shutil
+def test_a_read_only_place_is_refused_for_root_too(tmp_path, make_read_only):
+    """As root os.access answers for an immutable folder (chattr +i binds root too)."""
     import subprocess
     import sys
 
     place = tmp_path / "mounted"
     place.mkdir()
-    unshare = shutil.which("unshare")
-    if os.geteuid() != 0:
-        place.chmod(0o555)
-        prefix = [sys.executable]
-    elif unshare:
-        prefix = [unshare, "-m", "sh", "-c", 'mount --bind "$0" "$0" && mount -o '
-                  'remount,bind,ro "$0" && shift && exec "$@"', str(place), "_", sys.executable]
-    else:
-        pytest.skip("root without unshare -m: no read-only place to try")
+    if not make_read_only(place):
+        pytest.skip("root without chattr +i: no read-only place to try")
     for argv, option, must in (
             (["link", DESIGN, "--spice", str(place / "x.cir")], "--spice",
              "`path` must be in a folder"),
             (["ingest", TOUCHSTONE, "-o", str(place / "out")], "-o/--output",
              "`directory` must be a folder")):
-        done = subprocess.run([*prefix, "-m", "wptskin.cli", *argv], capture_output=True,
-                              text=True)
-        if done.returncode != 1 and "mount" in done.stderr:
-            pytest.skip(f"no read-only mount here: {done.stderr.strip()}")
+        done = subprocess.run([sys.executable, "-m", "wptskin.cli", *argv],
+                              capture_output=True, text=True)
         assert done.returncode == 1 and done.stdout == ""
         assert done.stderr == (f"wptskin: error: {option}: {must} you can write; "
                                f"{str(place)!r} is not writable (got {argv[-1]!r}).\n")
-    place.chmod(0o755)
     assert list(place.iterdir()) == []
 
 

@@ -61,30 +61,8 @@ def test_without_a_writable_user_folder_a_private_temporary_one(tmp_path, monkey
     assert numba_cache.writable_folder(other)
 
 
-def _read_only_runner(package: Path):
-    """A command prefix that runs Python where ``package`` cannot be written, or None.
-
-    Not root: ``chmod -R a-w`` is enough. Root writes through permissions, so the copy is
-    mounted read-only in a private mount namespace (``unshare -m``), or the process runs
-    as ``nobody`` if that user can run this interpreter.
-    """
-    if os.geteuid() != 0:
-        for path in [package, *package.rglob("*")]:
-            path.chmod(path.stat().st_mode & ~0o222)
-        return [sys.executable]
-    unshare = shutil.which("unshare")
-    if unshare:
-        script = ('mount --bind "$0" "$0" && mount -o remount,bind,ro "$0" && shift '
-                  '&& exec "$@"')
-        prefix = [unshare, "-m", "sh", "-c", script, str(package), "_", sys.executable]
-        probe = subprocess.run([*prefix, "-c", f"open({str(package / 'w')!r}, 'w')"],
-                               capture_output=True, text=True)
-        if probe.returncode != 0 and "Read-only file system" in probe.stderr:
-            return prefix
-    return None
-
-
-def test_a_read_only_installation_still_runs_check_and_compiles(tmp_path, root):
+def test_a_read_only_installation_still_runs_check_and_compiles(tmp_path, root,
+                                                                 make_read_only):
     """issue 19 point 6: numba refused ('no locator available') when nothing was writable."""
     package = tmp_path / "site"
     shutil.copytree(root / "wptskin", package / "wptskin",
@@ -93,10 +71,10 @@ def test_a_read_only_installation_still_runs_check_and_compiles(tmp_path, root):
     (package / "probe.py").write_text("import numba\n\n\n@numba.njit(cache=True)\n"
                                       "def twice(x):\n    return 2 * x\n")
     (tmp_path / "a_file").write_text("x")
-    prefix = _read_only_runner(package)
-    if prefix is None:
-        pytest.skip("running as root without unshare -m: nothing here makes a folder "
+    if not make_read_only(package):
+        pytest.skip("running as root without chattr +i: nothing here makes a folder "
                     "read-only for this process")
+    prefix = [sys.executable]
     env = {k: v for k, v in os.environ.items()
            if k not in ("NUMBA_CACHE_DIR", "XDG_CACHE_HOME", "WPTSKIN_CACHE_DIR")}
     env.update(HOME=str(tmp_path / "a_file" / "home"),  # numba's own user folder fails
