@@ -21,6 +21,7 @@ from threadpoolctl import threadpool_info, threadpool_limits
 from wptskin.em import ac_resistance, multipole
 from wptskin.em.multipole import loss_forms, parallel_wire_resistance
 from wptskin.geometry import square_spiral
+from wptskin.runtime.blas import one_blas_thread
 
 #: Five wires 2.2 radii apart at order 40: 400 complex unknowns a system, large enough
 #: for OpenBLAS to split its factorisation between threads when it is allowed to.
@@ -103,13 +104,13 @@ def test_nested_and_concurrent_limits_restore_the_callers_limit():
     seen = {}
 
     def enter_and_leave():
-        with multipole.one_blas_thread():
+        with one_blas_thread():
             pass
 
     with threadpool_limits(2, user_api="blas"):
         outer = blas_threads()
-        with multipole.one_blas_thread():
-            with multipole.one_blas_thread():
+        with one_blas_thread():
+            with one_blas_thread():
                 seen["nested"] = blas_threads()
             seen["inner left"] = blas_threads()
             other = threading.Thread(target=enter_and_leave)

@@ -384,3 +384,27 @@ def test_figures_taken_back_from_the_worker_give_the_same_pdf(monkeypatch):
     data, taken = pdf_streamed(take_back=True)  # at once: the worker is only starting
     assert taken  # at least the last figures were still waiting
     assert data == pdf_drawn_here()
+
+
+def test_the_report_builds_with_one_blas_thread_beside_its_figure_worker(monkeypatch,
+                                                                           tmp_path, kanada):
+    """The figure worker draws on the other core: BLAS threads would only fight it."""
+    from threadpoolctl import threadpool_info, threadpool_limits
+
+    from wptskin.report import build
+
+    seen = []
+
+    def spy(*args, **kwargs):
+        seen.append({lib["num_threads"] for lib in threadpool_info()
+                     if lib["user_api"] == "blas"})
+        raise SystemExit  # nothing more is needed of the build
+
+    monkeypatch.setattr(build, "build_document", spy)
+    with threadpool_limits(limits=2, user_api="blas"):
+        for workers in ("1", "0"):
+            monkeypatch.setenv("WPTSKIN_RENDER_WORKERS", workers)
+            with pytest.raises(SystemExit):
+                build.write_design_report(kanada, tmp_path / workers)
+    assert seen[0] <= {1}
+    assert seen[1] == {2} or not seen[1]  # no worker: the caller's threads

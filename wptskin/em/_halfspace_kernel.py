@@ -22,7 +22,7 @@ import numpy as np
 from scipy import special
 
 from wptskin.em._halfspace_layers import stack_reflection
-from wptskin.em.multipole import one_blas_thread
+from wptskin.runtime.blas import one_blas_thread
 
 __all__ = ["Remainder", "remainder_sum", "pair_sums"]
 

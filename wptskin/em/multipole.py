@@ -36,8 +36,8 @@ t = c_i - c_j, the incident coefficients of all wires satisfy one linear system,
     H_ij[n, m] = binom(m + n - 1, n) (-1)^n (a_i / t_ij)^n (a_j / t_ij)^m,
 
 truncated at the multipole order M and solved with :func:`numpy.linalg.solve`, with BLAS
-limited to one thread (:func:`one_blas_thread`). The time-averaged power per unit length
-that enters wire i through its surface (Poynting) is
+limited to one thread (:func:`wptskin.runtime.blas.one_blas_thread`). The time-averaged
+power per unit length that enters wire i through its surface (Poynting) is
 
     P'_i = Re(Z'_i) |I_i|^2 / 2 - (2 pi omega / mu0) sum_{n=1}^{M} n Im(Gamma_in)
            (|P_in|^2 + |Q_in|^2)                                             [W/m],
@@ -79,20 +79,19 @@ array([1.1759, 1.1759])
 
 from __future__ import annotations
 
-import threading
 import warnings
 
 import numpy as np
 from scipy.special import comb, jve
-from threadpoolctl import ThreadpoolController
 
 from wptskin import _validate
 from wptskin.constants import MU0
 from wptskin.em.skin import internal_impedance_per_length
 from wptskin.errors import InputError, WptskinWarning
+from wptskin.runtime.blas import one_blas_thread
 
 __all__ = ["parallel_wire_losses", "parallel_wire_resistance", "multipole_order",
-           "reflection_coefficients", "loss_forms", "one_blas_thread", "MAX_ORDER",
+           "reflection_coefficients", "loss_forms", "MAX_ORDER",
            "ORDER_TOLERANCE"]
 
 #: The largest multipole order used; a geometry that would need more (wires all but
@@ -107,73 +106,6 @@ _BLOCK = 3_000_000
 
 
 # --- level 1: kernels on SI arrays, no validation ---------------------------------------
-
-class _OneBlasThread:
-    """The process's one-BLAS-thread limit, shared by nested and concurrent users.
-
-    BLAS thread counts are per process, so a limit entered by two threads at once must
-    not be restored by the first to leave: the first to enter sets it, the last to leave
-    restores what was there before (a count under a lock). The BLAS libraries are found
-    once, on first use (about 1 ms; numpy's BLAS is loaded with numpy).
-    """
-
-    def __init__(self):
-        self._lock = threading.Lock()
-        self._depth = 0
-        self._limiter = None
-        self._controller = None
-
-    def __enter__(self):
-        with self._lock:
-            if self._depth == 0:
-                if self._controller is None:
-                    self._controller = ThreadpoolController()
-                self._limiter = self._controller.limit(limits=1, user_api="blas")
-            self._depth += 1
-        return self
-
-    def __exit__(self, *exc):
-        with self._lock:
-            self._depth -= 1
-            if self._depth == 0:
-                self._limiter.restore_original_limits()
-                self._limiter = None
-        return False
-
-
-_ONE_BLAS_THREAD = _OneBlasThread()
-
-
-def one_blas_thread() -> _OneBlasThread:
-    """A context in which the BLAS libraries run one thread each.
-
-    The cross-section solves are many small dense systems (2 N M unknowns, a few hundred,
-    for a handful of frequencies at a time): OpenBLAS's threads (one a core by default)
-    start, synchronise and spin-wait for each, which costs more than they save. Measured
-    on a shared two-core machine: a batch of 7 systems of 420 unknowns took 1.09 s instead
-    of 0.034 s while other work kept both cores busy, the shipped design's cross-section
-    solves 5.3 s instead of 0.3 s; idle, one thread was as fast within 20 % and used less
-    CPU. Entering the context costs about 10 us (the libraries are found once per
-    process), not the 1 ms of a fresh ``threadpoolctl.threadpool_limits``; nested and
-    concurrent uses share one limit, and the limits from before the first come back when
-    the last leaves. The limit is per process: other threads' BLAS calls meanwhile run
-    single-threaded too.
-
-    Returns
-    -------
-    context manager
-        ``with one_blas_thread(): ...``.
-
-    Examples
-    --------
-    >>> from threadpoolctl import threadpool_info
-    >>> with one_blas_thread():
-    ...     print({lib["num_threads"] for lib in threadpool_info()
-    ...            if lib["user_api"] == "blas"} <= {1})
-    True
-    """
-    return _ONE_BLAS_THREAD
-
 
 def _bessel_ratios(x, count: int):
     """r_m = J_m(x) / J_{m-1}(x) for m = 1 ... count, shape x.shape + (count,).

@@ -37,6 +37,7 @@ from wptskin.errors import FileFormatError, InputError, WptskinError
 from wptskin.iotools.atomic import atomic_path
 from wptskin.optimise.constraints import CONSTRAINTS
 from wptskin.optimise.problem import Problem
+from wptskin.runtime.blas import limit_to_one_blas_thread
 from wptskin.runtime.pool import pool_context
 from wptskin.runtime.progress import progress as progress_bar
 from wptskin.sweep.parameters import apply_parameters
@@ -285,7 +286,8 @@ class BatchEvaluator:
                 self._store(key, evaluate(self.problem, point))
                 todo = todo[1:]
             workers = self.workers or os.cpu_count() or 1
-            self._executor = ProcessPoolExecutor(max_workers=workers, mp_context=context)
+            self._executor = ProcessPoolExecutor(max_workers=workers, mp_context=context,
+                                                 initializer=limit_to_one_blas_thread)
         pending = {self._executor.submit(_evaluate_point, self.problem, p): k for k, p in todo}
         while pending:
             done, _ = wait(pending, return_when=FIRST_COMPLETED)

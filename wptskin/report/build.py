@@ -9,6 +9,7 @@ design's tables, measurement overlays, power budget, assumptions and provenance 
 
 from __future__ import annotations
 
+import contextlib
 import datetime
 import logging
 import os
@@ -23,6 +24,7 @@ from wptskin.errors import InputError, WptskinError
 from wptskin.report.document import Document, FigureItem, Section, TextItem
 from wptskin.report.output import write_report
 from wptskin.report.sections import SECTION_TITLES, SECTIONS, SharedResults
+from wptskin.runtime.blas import one_blas_thread
 
 __all__ = ["build_document", "write_design_report", "assumptions", "section",
            "section_names", "SectionOutcome"]
@@ -257,7 +259,9 @@ def write_design_report(design: Design, directory, pdf: bool = True, progress: b
     from wptskin.report.output import output_folder
 
     output_folder(directory)  # a bad folder fails now, not after the whole build
-    with FigureRenderer(pdf_layout=pdf) as renderer:
+    with FigureRenderer(pdf_layout=pdf) as renderer, contextlib.ExitStack() as cores:
+        if renderer.workers:  # the figure worker has the other core: no BLAS threads here
+            cores.enter_context(one_blas_thread())
         document, outcomes = build_document(design, progress, calibration, sections, skip,
                                             workers, renderer)
         return write_report(document, directory, pdf=pdf, renderer=renderer), outcomes

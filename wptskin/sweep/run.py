@@ -51,6 +51,7 @@ from wptskin.design import Design, design_digest
 from wptskin.errors import InputError, WptskinError, WptskinWarning, warn_renamed
 from wptskin.iotools import read_design
 from wptskin.iotools.atomic import atomic_path
+from wptskin.runtime.blas import limit_to_one_blas_thread
 from wptskin.runtime.pool import pool_context
 from wptskin.runtime.progress import progress as progress_bar
 from wptskin.sweep.checkpoint import design_sha256, locked, manifest, open_checkpoint, write_case
@@ -156,7 +157,7 @@ def _pool(design, cases, indices, evaluate, outputs, workers) -> Iterator[tuple[
         first = [(indices[0], _run_case(design, cases[indices[0]], evaluate, outputs))]
         indices = indices[1:]
     executor = ProcessPoolExecutor(max_workers=max(1, min(workers, len(indices))),
-                                   mp_context=context)
+                                   mp_context=context, initializer=limit_to_one_blas_thread)
     try:
         pending = {executor.submit(_run_case, design, cases[i], evaluate, outputs): i
                    for i in indices}
