@@ -14,9 +14,10 @@ before it starts (:meth:`Workload.summary`).
 
 The rates were measured on a shared two-core machine (2026, numpy 2, numba 0.68); on
 another the seconds scale, the counts do not. The cross-section solves are timed with
-one BLAS thread (``OPENBLAS_NUM_THREADS=1``): with numpy's default of one thread a core,
-their small dense solves took 10 to 20 times as long on this machine while other work
-kept both cores busy (the shipped design's link 5.3 s instead of 0.3 s).
+one BLAS thread, as they now run (:func:`wptskin.runtime.blas.one_blas_thread`): with
+numpy's default of one thread a core, their small dense solves took 10 to 20 times as
+long on this machine while other work kept both cores busy (the shipped design's link
+5.3 s instead of 0.3 s).
 """
 
 from __future__ import annotations
