@@ -362,15 +362,17 @@ def test_convergence_in_gauss_points(tx):
     assert abs(halved.real - values[2].real) < 1e-10 * values[2].real
 
 
-def test_coils_at_different_heights_converged(tx):
+def test_coils_at_different_heights_converged():
     """A coil far above the lowest gets longer panels; the pair sums stay converged.
 
-    The TX at 5 mm and a square spiral at 3 cm (panels 3.5 cm there instead of 1 cm): each
-    element of dZ, and of dR alone, within 1e-11 of itself summed with 2.5 mm panels on
-    both (4x finer) and with order 14 (the bound is 4.2^-20, about 1e-12; measured 4e-13).
+    A 20 x 4 cm two-turn loop at 5 mm and a square spiral at 3 cm (panels 3.5 cm there
+    instead of 1 cm): each element of dZ, and of dR alone, within 1e-11 of itself summed
+    with 2.5 mm panels on both (4x finer) and with order 14 (the bound is 4.2^-20, about
+    1e-12; measured 4e-13 on the paper's 55 cm TX).
     """
-    rx = square_spiral(0.04, 4, 2e-3, 0.5e-3).translated([0.1, 0.01, 0.03])
-    coils = [tx.translated([0, 0, 0.005]), rx]
+    low = rectangular_helix("20 cm", "4 cm", 2, "3 mm", "1 mm", winding="planar")
+    rx = square_spiral(0.04, 4, 2e-3, 0.5e-3).translated([0.05, 0.01, 0.03])
+    coils = [low.translated([0, 0, 0.005]), rx]
     default = halfspace_impedance(coils, F, STAINLESS)
     for fine in (halfspace_impedance(coils, F, STAINLESS, panel_length=0.0025),
                  halfspace_impedance(coils, F, STAINLESS, order=14)):
