@@ -13,6 +13,17 @@ import pytest
 from wptskin.cli import main
 
 
+def check_headline(printed, rows, summary, units, pair: str) -> None:
+    """The headline table's joint efficiencies and each unit's ``pair`` efficiency."""
+    printed.close(rows["maximum efficiency, all RX, TX driven directly (joint_direct)"],
+                  summary.joint_direct)
+    printed.close(rows["maximum efficiency, all RX, through the drive loop (joint_loop)"],
+                  summary.joint_loop)
+    how = "TX driven directly" if pair == "pair_direct" else "through the drive loop"
+    for i, unit in enumerate(units):
+        printed.close(rows[f"maximum efficiency, {unit.name} alone, {how} ({pair})"],
+                      getattr(summary, pair)[i])
+
 def test_metal_prints_the_librarys_effects(capsys, root):
     """``wptskin metal``: each object's row is the library's metal_effects (1e-12: the same
     computation and JSON's 17 digits), its changes relative to the metal-free row."""
@@ -55,14 +66,7 @@ def test_study_summary_and_coils_print_the_closed_forms(capsys, kanada_path, kan
     s = link_summary(kanada, kanada_link)
     assert main(["study", str(kanada_path), "summary", "--json"]) == 0
     (headline, *_) = json.loads(capsys.readouterr().out)["tables"]
-    rows = dict(headline["rows"])
-    printed.close(rows["maximum efficiency, all RX, TX driven directly (joint_direct)"],
-                  s.joint_direct)
-    printed.close(rows["maximum efficiency, all RX, through the drive loop (joint_loop)"],
-                  s.joint_loop)
-    for i, unit in enumerate(kanada.units):
-        printed.close(rows[f"maximum efficiency, {unit.name} alone, TX driven directly "
-                           "(pair_direct)"], s.pair_direct[i])
+    check_headline(printed, dict(headline["rows"]), s, kanada.units, "pair_direct")
     assert main(["study", str(kanada_path), "coils", "--json"]) == 0
     link_rows = {row[0]: row[1:] for row in json.loads(capsys.readouterr().out)["tables"][1][
         "rows"]}
@@ -93,11 +97,5 @@ def test_report_pages_print_the_links_efficiencies(tmp_path, capsys, kanada_path
     page = (out / "index.html").read_text(encoding="utf-8")
     cells = {html.unescape(a): html.unescape(b) for a, b in re.findall(
         r"<td>([^<]*\((?:joint|pair)_(?:direct|loop)\))</td><td>([^<]*)</td>", page)}
-    s = link_summary(kanada, kanada_link)
-    printed.close(cells["maximum efficiency, all RX, TX driven directly (joint_direct)"],
-                  s.joint_direct)
-    printed.close(cells["maximum efficiency, all RX, through the drive loop (joint_loop)"],
-                  s.joint_loop)
-    for i, unit in enumerate(kanada.units):
-        printed.close(cells[f"maximum efficiency, {unit.name} alone, through the drive loop "
-                            "(pair_loop)"], s.pair_loop[i])
+    check_headline(printed, cells, link_summary(kanada, kanada_link), kanada.units,
+                   "pair_loop")
