@@ -16,7 +16,9 @@ every file is written through a temporary one, so none is left half-written).
 
 from __future__ import annotations
 
+import atexit
 import contextlib
+import gc
 import json
 import os
 import signal
@@ -26,7 +28,7 @@ import warnings
 
 from wptskin.errors import WptskinError
 
-__all__ = ["main", "terminal_safe", "os_error_line"]
+__all__ = ["main", "entry", "terminal_safe", "os_error_line"]
 
 #: Commands that compute no inductance (no kernels compiled ahead for them).
 _NO_KERNELS = {"check", "geometry", "cache"}
@@ -89,6 +91,27 @@ def _one_line_warnings():
         yield
     finally:
         warnings.formatwarning = previous
+
+
+def entry() -> None:
+    """The ``wptskin`` command (and ``python -m wptskin.cli``): run it and leave with its code.
+
+    The run's objects are left to the operating system: ``gc.freeze`` before leaving
+    spares the interpreter's last collections over them, 0.3-0.5 s once numba and
+    matplotlib are loaded (``wptskin link``: 1.7-2.1 s -> 1.2-1.4 s on this machine).
+    Files are written and closed by then; atexit handlers still run. After a Ctrl-C
+    (130) the process leaves at once: had the interruption passed through an ``exec`` of
+    a string (scipy's imports run some), CPython would end a ``-m`` run by killing itself
+    with SIGINT after ``sys.exit`` (status -2 instead of 130).
+    """
+    code = main()
+    gc.freeze()
+    if code == 130:
+        atexit._run_exitfuncs()
+        sys.stdout.flush()
+        sys.stderr.flush()
+        os._exit(code)
+    sys.exit(code)
 
 
 def main(argv: list[str] | None = None) -> int:
