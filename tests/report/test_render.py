@@ -408,3 +408,24 @@ def test_the_report_builds_with_one_blas_thread_beside_its_figure_worker(monkeyp
                 build.write_design_report(kanada, tmp_path / workers)
     assert seen[0] <= {1}
     assert seen[1] == {2} or not seen[1]  # no worker: the caller's threads
+
+
+def test_the_report_builds_with_the_long_lived_objects_frozen(monkeypatch, tmp_path, kanada):
+    """Frozen for gc during the build (its collections skip the imported modules), given
+    back after, also when the build fails."""
+    import gc
+
+    from wptskin.report import build
+
+    seen = []
+
+    def spy(*args, **kwargs):
+        seen.append(gc.get_freeze_count())
+        raise SystemExit
+
+    monkeypatch.setattr(build, "build_document", spy)
+    before = gc.get_freeze_count()
+    with pytest.raises(SystemExit):
+        build.write_design_report(kanada, tmp_path / "frozen")
+    assert seen[0] > before + 1000  # the modules' objects, at the least
+    assert gc.get_freeze_count() == before == 0
