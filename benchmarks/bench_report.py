@@ -1,6 +1,6 @@
 """The design report's time: before and after, cold, warm and after one TX edit.
 
-Run with ``python benchmarks/bench_report.py`` (about 5 minutes on 2 cores). Every run is
+Run with ``python benchmarks/bench_report.py`` (about 7 minutes on 2 cores). Every run is
 the real command, ``python -m wptskin.cli report DESIGN -o FOLDER`` (HTML and PDF), in a
 fresh process, timed by wall clock and by CPU seconds (user + system of the process and
 the children it waited for):
@@ -15,9 +15,12 @@ the children it waited for):
   editing one dimension. (Cold, warm and this run read a copy of the design in a
   scratch folder, so that the edit does not touch the repository.)
 
-It prints each run's wall and CPU seconds, each section's time (``--verbose``), and the
-ratios against ``before`` with the targets of issue 17 (cold at least 3x, the TX edit at
-least 10x faster). ``--no-baseline`` skips the old code.
+Each kind runs ``--repeat`` times (default 3; the TX edit each time from a copy of the
+warm cache) and the fastest is reported, with every run's wall time: on a shared machine
+one run of the same report varies by up to 30 %. It prints wall and CPU seconds, each
+section's time (``--verbose``), and the ratios against ``before`` with the targets of
+issue 17 (cold at least 3x, the TX edit at least 10x faster). ``--no-baseline`` skips the
+old code.
 """
 
 from __future__ import annotations
@@ -92,13 +95,22 @@ def widen_tx(design: Path) -> None:
     design.write_text(text[:found.start()] + wider + text[found.end():], encoding="utf-8")
 
 
+def best(runs: list[dict]) -> dict:
+    """The fastest of repeated runs (by wall time), with each run's wall time kept."""
+    fastest = min(runs, key=lambda r: r["wall"])
+    return {**fastest, "walls": [r["wall"] for r in runs]}
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--design", type=Path, default=ROOT / "coil_designs" / "kanada2025.toml")
     parser.add_argument("--baseline", default=BASELINE, help="git revision of 'before'")
     parser.add_argument("--no-baseline", action="store_true", help="skip the old code")
+    parser.add_argument("--repeat", type=int, default=3,
+                        help="runs of each kind, the fastest reported (default 3)")
     args = parser.parse_args()
     design = args.design.resolve()
+    repeat = range(max(1, args.repeat))
     runs = {}
     with tempfile.TemporaryDirectory() as scratch:
         scratch = Path(scratch)
@@ -109,18 +121,27 @@ def main() -> None:
             try:
                 old_design = old / design.relative_to(ROOT)
                 run_report(old, old_design, scratch / "c0", scratch / "r0", False)  # compile
-                runs["before"] = run_report(old, old_design, scratch / "c1", scratch / "r1",
-                                            False)
+                runs["before"] = best([run_report(old, old_design, scratch / f"c1-{k}",
+                                                  scratch / "r1", False) for k in repeat])
             finally:
                 subprocess.run(["git", "worktree", "remove", "--force", str(old)], cwd=ROOT,
                                check=False)
         run_report(ROOT, design, scratch / "warm-up", scratch / "r2")  # numba's cache
         cache = scratch / "cache"
         copy = project_copy(design, scratch / "project")
-        runs["cold"] = run_report(ROOT, copy, cache, scratch / "r3")
-        runs["warm"] = run_report(ROOT, copy, cache, scratch / "r4")
+        cold = []
+        for _ in repeat:  # each from an empty cache; the last one's is kept
+            shutil.rmtree(cache, ignore_errors=True)
+            cold.append(run_report(ROOT, copy, cache, scratch / "r3"))
+        runs["cold"] = best(cold)
+        runs["warm"] = best([run_report(ROOT, copy, cache, scratch / "r4") for _ in repeat])
         widen_tx(copy)
-        runs["tx edit"] = run_report(ROOT, copy, cache, scratch / "r5")
+        edits = []
+        for k in repeat:  # each from the cache as the warm runs left it
+            edited = scratch / f"cache-edit-{k}"
+            shutil.copytree(cache, edited)
+            edits.append(run_report(ROOT, copy, edited, scratch / "r5"))
+        runs["tx edit"] = best(edits)
         shutil.rmtree(scratch / "warm-up", ignore_errors=True)
     names = list(dict.fromkeys(n for r in runs.values() for n in r["sections"]))
     print(f"report of {design.name} (each run a new process; CPU includes its children)")
@@ -130,6 +151,9 @@ def main() -> None:
                                       for r in runs.values()))
     print(f"{'wall [s]':<14}" + "".join(f"{r['wall']:10.1f}" for r in runs.values()))
     print(f"{'CPU [s]':<14}" + "".join(f"{r['cpu']:10.1f}" for r in runs.values()))
+    for name, r in runs.items():
+        print(f"{name}: the fastest of {len(r['walls'])} runs; their walls "
+              + ", ".join(f"{w:.1f}" for w in r["walls"]) + " s")
     if "before" in runs:
         base = runs["before"]
         for name, target in TARGETS.items():
