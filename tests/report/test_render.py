@@ -95,6 +95,7 @@ def layouts_run(monkeypatch):
 def one_worker(monkeypatch):
     monkeypatch.setenv("WPTSKIN_RENDER_WORKERS", "1")  # fork or not, as pool_context says
     monkeypatch.setenv("SOURCE_DATE_EPOCH", "0")  # the PDFs' dates: bytes comparable
+    monkeypatch.setenv("WPTSKIN_CACHE", "0")  # each figure drawn (kept ones: tests below)
 
 
 @pytest.fixture(scope="module")
@@ -309,6 +310,19 @@ def test_write_report_files_are_the_same_with_and_without_the_worker(tmp_path, m
     assert files(tmp_path / "here") == files(tmp_path / "worker") == files(tmp_path / "early")
     assert files(tmp_path / "shared") == files(tmp_path / "here")
     assert len(files(tmp_path / "here")) == 2
+    # with renderings kept on disk: drawn here and kept, then read back, the same files;
+    # and read back with the worker drawing the PDF from them
+    monkeypatch.setenv("WPTSKIN_RENDER_WORKERS", "0")
+    monkeypatch.setenv("WPTSKIN_CACHE", "1")
+    monkeypatch.setenv("WPTSKIN_CACHE_DIR", str(tmp_path / "cache"))
+    for run in ("kept", "read"):
+        layouts_run["n"] = 0
+        write_report(report([make() for make in FIGURES]), tmp_path / run)
+        assert (layouts_run["n"] == 0) == (run == "read")  # read back: nothing laid out
+        assert files(tmp_path / run) == files(tmp_path / "here")
+    monkeypatch.setenv("WPTSKIN_RENDER_WORKERS", "1")
+    write_report(report([make() for make in FIGURES]), tmp_path / "read by the worker")
+    assert files(tmp_path / "read by the worker") == files(tmp_path / "here")
 
 
 def streamed_document():
@@ -361,6 +375,26 @@ def test_a_pdf_streamed_to_the_worker_is_the_pdf_drawn_here(monkeypatch):
     assert data is not None and data.startswith(b"%PDF")
     assert data == pdf_drawn_here()
     assert b"/Count 4" in data  # the title page and a page per section
+
+
+def test_a_pdf_streamed_with_kept_renderings_is_the_same(monkeypatch, tmp_path):
+    """Figures drawn in an earlier run are read from the disk cache, not drawn again; the
+    worker gets them for its PDF, which is the same bytes; their warnings come again."""
+    monkeypatch.setenv("WPTSKIN_CACHE", "1")
+    monkeypatch.setenv("WPTSKIN_CACHE_DIR", str(tmp_path / "cache"))
+    expected = pdf_drawn_here()
+    with FigureRenderer(workers=0) as here:  # drawn here, and kept
+        for make in (plain, decorated, unlaid):
+            here.submit(make()).result()
+    with monkeypatch.context() as m:  # nothing is drawn again in either process
+        m.setattr(figure_worker, "png", lambda *a: pytest.fail("drawn again"))
+        data, taken = pdf_streamed(take_back=True)
+    assert data == expected and taken == []
+    squeezed = Figure(figsize=(0.6, 0.5), layout="constrained")
+    squeezed.add_subplot().set_title("a title far too long for so small a figure")
+    for _ in range(2):  # drawn (and warned), then read back (and warned again)
+        with pytest.warns(UserWarning, match="constrained_layout not applied"):
+            FigureRenderer(workers=0).submit(squeezed).result()
 
 
 def test_a_pdf_stream_that_is_not_the_document_is_drawn_here(monkeypatch):

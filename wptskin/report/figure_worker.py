@@ -40,6 +40,7 @@ from dataclasses import dataclass
 from matplotlib.figure import Figure
 
 from wptskin.errors import InputError
+from wptskin.report.figure_cache import keep_rendering, read_rendering, rendering_key
 from wptskin.report.render import (
     HTML_DPI,
     PdfLayout,
@@ -223,20 +224,32 @@ class PendingRendering:
     rendering is raised.
     """
 
-    def __init__(self, figure: Figure, dpi: float, future: Future | None = None):
+    def __init__(self, figure: Figure, dpi: float, future: Future | None = None,
+                 key: tuple | None = None, kept: tuple | None = None):
         self._figure, self._dpi, self._future = figure, dpi, future
+        self._key = key  # the disk cache's key of this rendering (None: not kept)
         self._sent = future is not None
         self._result: Rendering | None = None
         self._error: BaseException | None = None
-        if future is None:
+        self._said: list = []  # warnings of a kept rendering, said again at result()
+        if kept is not None:
+            self._result, self._said = kept
+        elif future is None:
             self._render_here()
 
-    def _render_here(self) -> None:
-        try:
-            image = png(self._figure, self._dpi)
-            self._result = Rendering(png=image, layout=placement(self._figure))
-        except Exception as err:  # noqa: BLE001 - raised by result(), where it is wanted
-            self._error = err
+    def _render_here(self, layout: bool = True) -> None:
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always")
+            try:
+                image = png(self._figure, self._dpi)
+                self._result = Rendering(png=image, layout=placement(self._figure)
+                                         if layout else None)
+            except Exception as err:  # noqa: BLE001 - raised by result(), where wanted
+                self._error = err
+        for w in caught:  # passed on as the drawing issued them
+            warnings.warn_explicit(w.message, w.category, w.filename, w.lineno)
+        if self._error is None:
+            keep_rendering(self._key, self._result, _said(caught))
 
     @property
     def in_worker(self) -> bool:
@@ -257,12 +270,7 @@ class PendingRendering:
         if self._future is None or not self._future.cancel():
             return False
         self._future = None
-        try:
-            image = png(self._figure, self._dpi)
-            self._result = Rendering(png=image, layout=placement(self._figure)
-                                     if layout else None)
-        except Exception as err:  # noqa: BLE001 - raised by result(), where it is wanted
-            self._error = err
+        self._render_here(layout)
         return True
 
     def done(self) -> bool:
@@ -282,6 +290,10 @@ class PendingRendering:
             else:
                 for category, message in caught:
                     warnings.warn(message, category, stacklevel=2)
+                keep_rendering(self._key, self._result, caught)
+        said, self._said = self._said, []
+        for category, message in said:
+            warnings.warn(message, category, stacklevel=2)
         if self._error is not None:
             raise self._error
         return self._result
@@ -355,12 +367,31 @@ class FigureRenderer:
         -------
         PendingRendering
         """
-        key = id(figure)
-        if key in self._pending and self._pending[key][0] is figure:
-            return self._pending[key][1]
-        pending = PendingRendering(figure, self.dpi, self._send(figure))
-        self._pending[key] = (figure, pending)  # the figure kept: its id stays its own
+        token = id(figure)
+        if token in self._pending and self._pending[token][0] is figure:
+            return self._pending[token][1]
+        key = rendering_key(figure, self.dpi)
+        kept = read_rendering(key)
+        if kept is None:
+            pending = PendingRendering(figure, self.dpi, self._send(figure), key)
+        else:  # drawn before, exactly so: only its PDF page is left to draw
+            pending = PendingRendering(figure, self.dpi, key=key, kept=kept)
+            pending._sent = self._send_for_pdf(figure, kept[0].layout)
+        self._pending[token] = (figure, pending)  # the figure kept: its id stays its own
         return pending
+
+    def _send_for_pdf(self, figure: Figure, layout: PdfLayout | None) -> bool:
+        """A figure rendered before sent to the PDF the worker draws; whether it was."""
+        if self._stream is None:
+            return False
+        try:
+            data = pickle.dumps(figure, protocol=pickle.HIGHEST_PROTOCOL)
+            self._stream[1].append(self._executor.submit(_pdf_figure, id(figure), data,
+                                                         layout))
+        except Exception as err:  # noqa: BLE001 - pickling or the pool: the PDF here
+            logger.debug("a kept figure cannot go to the worker's PDF (%s)", err)
+            return False
+        return True
 
     def _send(self, figure: Figure) -> Future | None:
         """The figure sent to the worker, or None to render it here."""

@@ -36,8 +36,8 @@ import numpy as np
 
 from wptskin.runtime.files import remove_stale_temporaries, temporary_beside
 
-__all__ = ["SCHEMA", "cache_dir", "enabled", "digest", "code_digest", "cached", "clear",
-           "usage", "kinds", "optimiser_folder"]
+__all__ = ["SCHEMA", "cache_dir", "enabled", "digest", "code_digest", "cached", "lookup",
+           "keep", "clear", "usage", "kinds", "optimiser_folder"]
 
 #: The layout of the cache's entries; a change makes every older entry unused.
 SCHEMA = 1
@@ -140,24 +140,57 @@ def cached(kind: str, parts, compute, modules=()) -> np.ndarray:
     """
     if not enabled():
         return compute()
-    key = digest(parts, modules)
-    path = cache_dir() / kind / key[:2] / f"{key}.npy"
-    notes = path.with_suffix(".json")
-    found = _read(path, notes)
+    found = lookup(kind, parts, modules)
     if found is not None:
         value, said = found
-        for note in said:  # what the computation warned, said again on every use
-            warnings.warn(note["message"], _category(note), stacklevel=2)
+        for category, message in said:  # what the computation warned, on every use
+            warnings.warn(message, category, stacklevel=2)
         return value
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
         value = np.asarray(compute())
-    said = [{"module": w.category.__module__, "category": w.category.__qualname__,
-             "message": str(w.message)} for w in caught]
     for w in caught:  # passed on as the computation issued them
         warnings.warn_explicit(w.message, w.category, w.filename, w.lineno)
-    _write(path, notes, value, said)
+    keep(kind, parts, value, modules, [(w.category, str(w.message)) for w in caught])
     return value
+
+
+def _paths(kind: str, parts, modules) -> tuple[Path, Path]:
+    key = digest(parts, modules)
+    path = cache_dir() / kind / key[:2] / f"{key}.npy"
+    return path, path.with_suffix(".json")
+
+
+def lookup(kind: str, parts, modules=()) -> tuple[np.ndarray, list] | None:
+    """The entry :func:`keep` (or :func:`cached`) wrote for ``parts``, or None.
+
+    Returns
+    -------
+    (ndarray, list of (type, str)) or None
+        The value and the warnings its computation gave (category, message); None when
+        there is no whole, readable entry or the cache is off (:func:`enabled`).
+    """
+    if not enabled():
+        return None
+    found = _read(*_paths(kind, parts, modules))
+    if found is None:
+        return None
+    value, said = found
+    return value, [(_category(note), note["message"]) for note in said]
+
+
+def keep(kind: str, parts, value, modules=(), said=()) -> None:
+    """Keep ``value`` (an ndarray, not of objects) for ``parts``, and the warnings ``said``.
+
+    For a result computed elsewhere (another process); :func:`cached` computes and keeps
+    in one call. ``said`` holds (category, message) pairs; nothing is kept when the
+    cache is off, and a disk that cannot be written keeps nothing, silently.
+    """
+    if not enabled():
+        return
+    notes = [{"module": category.__module__, "category": category.__qualname__,
+              "message": str(message)} for category, message in said]
+    _write(*_paths(kind, parts, modules), np.asarray(value), notes)
 
 
 def _read(path: Path, notes: Path):
