@@ -91,7 +91,7 @@ from wptskin.errors import InputError, WptskinWarning
 from wptskin.runtime.blas import one_blas_thread
 
 __all__ = ["parallel_wire_losses", "parallel_wire_resistance", "multipole_order",
-           "reflection_coefficients", "loss_forms", "MAX_ORDER",
+           "reflection_coefficients", "loss_forms", "first_order", "MAX_ORDER",
            "ORDER_TOLERANCE"]
 
 #: The largest multipole order used; a geometry that would need more (wires all but
@@ -262,16 +262,14 @@ def _loss_forms(z, radius, conductivity, relative_permeability, frequency, curre
                 order, tol):
     """:func:`loss_forms`, with the BLAS threads as they are."""
     omega = 2 * np.pi * frequency
-    ka = radius * np.sqrt(-1j * omega[:, None] * MU0 * relative_permeability * conductivity)
+    ka = _wave_numbers(radius, conductivity, relative_permeability, omega)
     if order is not None:
         return _solve_forms(z, radius, relative_permeability, omega, ka, currents, fields,
                             order)[0], order
-    order = multipole_order(z, radius, reflection_coefficients(
-        ka, relative_permeability, MAX_ORDER), tol)
+    order = _first_order(z, radius, relative_permeability, ka, tol)
     if len(z) == 1:  # no coupling: the uniform field excites n = 1 only, exactly
         return _solve_forms(z, radius, relative_permeability, omega, ka, currents, fields,
                             1)[0], 1
-    order = int(np.clip(order, 4, _START_ORDER))
     while True:
         forms, terms = _solve_forms(z, radius, relative_permeability, omega, ka, currents,
                                     fields, order)
@@ -286,6 +284,40 @@ def _loss_forms(z, radius, conductivity, relative_permeability, frequency, curre
                       f"{MAX_ORDER} orders; the losses are good to about "
                       f"{float(np.max(tail)):.1g} only", WptskinWarning, stacklevel=4)
     return forms, order
+
+
+def _wave_numbers(radius, conductivity, relative_permeability, omega):
+    """The k a = (1 - j) a / delta of each wire (axis 1) at each omega (axis 0) [1]."""
+    return radius * np.sqrt(-1j * omega[:, None] * MU0 * relative_permeability
+                            * conductivity)
+
+
+def _first_order(z, radius, relative_permeability, ka, tol) -> int:
+    """The order :func:`loss_forms` starts from, given each wire's k a.
+
+    The a-priori :func:`multipole_order`, 4 to _START_ORDER for several wires; 1 for one.
+    """
+    order = multipole_order(z, radius, reflection_coefficients(
+        ka, relative_permeability, MAX_ORDER), tol)
+    return 1 if len(z) == 1 else int(np.clip(order, 4, _START_ORDER))
+
+
+def first_order(z, radius, conductivity, relative_permeability, frequency,
+                tol: float = ORDER_TOLERANCE) -> int:
+    """The multipole order :func:`loss_forms` starts from for these wires [1].
+
+    Parameters are as for :func:`loss_forms`. Returns the a-priori
+    :func:`multipole_order`, clipped to 4 ... 32 for several wires (1 for one); the
+    solution may double it until the losses converge. For estimating the work
+    (:mod:`wptskin.link.workload`).
+    """
+    z = np.asarray(z, dtype=complex)
+    count = len(z)
+    radius = np.broadcast_to(np.asarray(radius, dtype=float), (count,))
+    conductivity = np.broadcast_to(np.asarray(conductivity, dtype=float), (count,))
+    mu = np.broadcast_to(np.asarray(relative_permeability, dtype=float), (count,))
+    omega = 2 * np.pi * np.atleast_1d(np.asarray(frequency, dtype=float))
+    return _first_order(z, radius, mu, _wave_numbers(radius, conductivity, mu, omega), tol)
 
 
 def _solve_forms(z, radius, relative_permeability, omega, ka, currents, fields, order):

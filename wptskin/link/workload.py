@@ -28,7 +28,7 @@ import numpy as np
 
 __all__ = ["Workload", "workload", "NEUMANN_PAIRS_PER_SECOND", "FIELD_PAIRS_PER_SECOND",
            "BYTES_PER_SAMPLE", "LARGE_SECONDS", "LINK_SECONDS", "SECTION_SECONDS",
-           "SECTION_UNITS_PER_SECOND", "LINK_GRIDS", "FIRST_ORDER"]
+           "SECTION_UNITS_PER_SECOND", "LINK_GRIDS"]
 
 #: Segment pairs of the Neumann integral per second (``neumann_self_sum``, 6,000 segments
 #: of a stacked 1 mm wire: 4.2e6 /s).
@@ -58,9 +58,6 @@ SECTION_UNITS_PER_SECOND = 1.4e9
 #: The frequency grids a link evaluation solves the cross-sections at: the design
 #: frequency, and the band's Chebyshev nodes (:func:`wptskin.link.link_summary`).
 LINK_GRIDS = (1, 7)
-#: The highest multipole order the exact solution tries first (wptskin.em.multipole);
-#: the a-priori order of a cross-section is counted at most at this.
-FIRST_ORDER = 32
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -136,10 +133,9 @@ def _cross_section_classes(winding, frequency: float) -> list[tuple[int, int]]:
     k the turns closer than CROSS_SECTION_RADII wire radii at the winding's pitch
     (:mod:`wptskin.em.resistance`); a class is one such pair, either way round, with at
     least one neighbour. Its order is the a-priori order of that line of wires at
-    ``frequency`` (:func:`wptskin.em.multipole.multipole_order`), 4 to FIRST_ORDER.
+    ``frequency``, as the solution starts from it (:func:`wptskin.em.multipole.first_order`).
     """
-    from wptskin.constants import MU0
-    from wptskin.em.multipole import MAX_ORDER, multipole_order, reflection_coefficients
+    from wptskin.em.multipole import first_order
     from wptskin.em.resistance import CROSS_SECTION_RADII
 
     a, pitch, c = winding.wire_radius, winding.pitch, winding.conductor
@@ -147,18 +143,14 @@ def _cross_section_classes(winding, frequency: float) -> list[tuple[int, int]]:
     k = min(turns - 1, int(np.floor(CROSS_SECTION_RADII * a / pitch * (1 - 1e-9))))
     ends = set(range(min(turns, k + 1))) | set(range(max(0, turns - 1 - k), turns))
     pairs = sorted({tuple(sorted((min(i, k), min(turns - 1 - i, k)))) for i in ends})
-    ka = a * np.sqrt(-1j * 2 * np.pi * frequency * MU0 * c.relative_permeability
-                     * c.conductivity)
     out = []
     for left, right in pairs:
         wires = 1 + left + right
         if wires < 2:
             continue
         z = (np.arange(wires) - left) * pitch + 0j
-        gamma = reflection_coefficients(np.full(wires, ka),
-                                        np.full(wires, c.relative_permeability), MAX_ORDER)
-        order = multipole_order(z, np.full(wires, a), gamma)
-        out.append((wires, int(np.clip(order, 4, FIRST_ORDER))))
+        out.append((wires, first_order(z, a, c.conductivity, c.relative_permeability,
+                                       frequency)))
     return out
 
 
