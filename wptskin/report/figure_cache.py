@@ -2,7 +2,8 @@
 
 A report run again draws the same figures when their data have not changed (a warm run,
 or the width study and the Pareto front after a TX edit). :func:`rendering_key` is a
-sha256 of the figure's whole state, its pickle, with the one thing in it that differs
+sha256 of the figure's whole state, its pickle (:func:`figure_pickle`), with the one
+thing in it that differs
 between runs of the same figure made the same: the ``id()`` keys by which matplotlib's
 transforms know their parents, numbered in the order the pickle meets them. With the
 PNG's resolution, matplotlib's version and this package's rendering code, it keys the
@@ -28,7 +29,7 @@ from matplotlib.transforms import TransformNode
 from wptskin.report.render import PdfLayout, Rendering
 from wptskin.runtime import cache
 
-__all__ = ["rendering_key", "read_rendering", "keep_rendering"]
+__all__ = ["figure_pickle", "rendering_key", "read_rendering", "keep_rendering"]
 
 logger = logging.getLogger(__name__)
 
@@ -54,23 +55,34 @@ class _Canonical(pickle.Pickler):
         return tuple(reduced)
 
 
-def rendering_key(figure: Figure, dpi: float) -> tuple | None:
-    """The parts that key the figure's rendering at ``dpi``.
+def figure_pickle(figure: Figure) -> bytes | None:
+    """The figure pickled with its transforms' parent ids numbered, or None.
+
+    The same bytes for the same figure in any process; it unpickles as a plain pickle
+    does (the numbers only key each transform's parents, as the ids from another
+    process would), so it is also what the figure worker gets. None when the figure
+    cannot be pickled.
+    """
+    buffer = io.BytesIO()
+    try:
+        _Canonical(buffer).dump(figure)
+    except Exception as err:  # noqa: BLE001 - any pickling failure: drawn here, not kept
+        logger.debug("figure cannot be pickled (%s)", err)
+        return None
+    return buffer.getvalue()
+
+
+def rendering_key(pickled: bytes | None, dpi: float) -> tuple | None:
+    """The parts that key a figure's rendering at ``dpi``, from :func:`figure_pickle`.
 
     Returns
     -------
     tuple or None
-        None when the cache is off or the figure cannot be pickled.
+        None when the cache is off or the figure could not be pickled.
     """
-    if not cache.enabled():
+    if pickled is None or not cache.enabled():
         return None
-    buffer = io.BytesIO()
-    try:
-        _Canonical(buffer).dump(figure)
-    except Exception as err:  # noqa: BLE001 - any pickling failure: not kept, drawn
-        logger.debug("figure cannot be pickled (%s); its rendering is not kept", err)
-        return None
-    return ("rendering", hashlib.sha256(buffer.getvalue()).hexdigest(), float(dpi),
+    return ("rendering", hashlib.sha256(pickled).hexdigest(), float(dpi),
             matplotlib.__version__)
 
 

@@ -40,7 +40,12 @@ from dataclasses import dataclass
 from matplotlib.figure import Figure
 
 from wptskin.errors import InputError
-from wptskin.report.figure_cache import keep_rendering, read_rendering, rendering_key
+from wptskin.report.figure_cache import (
+    figure_pickle,
+    keep_rendering,
+    read_rendering,
+    rendering_key,
+)
 from wptskin.report.render import (
     HTML_DPI,
     PdfLayout,
@@ -50,6 +55,7 @@ from wptskin.report.render import (
     placement,
     png,
 )
+from wptskin.runtime.cache import enabled as cache_enabled
 
 __all__ = ["FigureRenderer", "PendingRendering", "render_workers", "WORKERS_VARIABLE"]
 
@@ -370,37 +376,36 @@ class FigureRenderer:
         token = id(figure)
         if token in self._pending and self._pending[token][0] is figure:
             return self._pending[token][1]
-        key = rendering_key(figure, self.dpi)
+        # pickled once: the key of its kept rendering, and what the worker gets
+        data = (figure_pickle(figure) if self._executor is not None or cache_enabled()
+                else None)
+        key = rendering_key(data, self.dpi)
         kept = read_rendering(key)
         if kept is None:
-            pending = PendingRendering(figure, self.dpi, self._send(figure), key)
+            pending = PendingRendering(figure, self.dpi, self._send(figure, data), key)
         else:  # drawn before, exactly so: only its PDF page is left to draw
             pending = PendingRendering(figure, self.dpi, key=key, kept=kept)
-            pending._sent = self._send_for_pdf(figure, kept[0].layout)
+            pending._sent = self._send_for_pdf(figure, data, kept[0].layout)
         self._pending[token] = (figure, pending)  # the figure kept: its id stays its own
         return pending
 
-    def _send_for_pdf(self, figure: Figure, layout: PdfLayout | None) -> bool:
+    def _send_for_pdf(self, figure: Figure, data: bytes, layout: PdfLayout | None) -> bool:
         """A figure rendered before sent to the PDF the worker draws; whether it was."""
         if self._stream is None:
             return False
         try:
-            data = pickle.dumps(figure, protocol=pickle.HIGHEST_PROTOCOL)
             self._stream[1].append(self._executor.submit(_pdf_figure, id(figure), data,
                                                          layout))
-        except Exception as err:  # noqa: BLE001 - pickling or the pool: the PDF here
+        except (OSError, RuntimeError, AttributeError) as err:  # the pool: the PDF here
             logger.debug("a kept figure cannot go to the worker's PDF (%s)", err)
             return False
         return True
 
-    def _send(self, figure: Figure) -> Future | None:
-        """The figure sent to the worker, or None to render it here."""
+    def _send(self, figure: Figure, data: bytes | None) -> Future | None:
+        """The figure (``data``, its pickle) sent to the worker, or None to render it here."""
         if self._executor is None or (needs_layout(figure) and not layout_freezable(figure)):
             return None
-        try:
-            data = pickle.dumps(figure, protocol=pickle.HIGHEST_PROTOCOL)
-        except Exception as err:  # noqa: BLE001 - any pickling failure: render it here
-            logger.debug("figure cannot be pickled (%s); rendering it here", err)
+        if data is None:  # it could not be pickled: render it here
             return None
         try:
             future = self._executor.submit(_render_pickled, data, self.dpi, self.pdf_layout,
