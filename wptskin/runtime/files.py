@@ -20,7 +20,7 @@ import re
 import socket
 import tempfile
 import time
-from contextlib import contextmanager
+from contextlib import contextmanager, suppress
 from functools import cache
 from pathlib import Path
 
@@ -372,19 +372,18 @@ def folder_lock(folder: str | os.PathLike, argument: str, user: str = "process")
         os.write(fd, record.encode())
         yield path
     finally:
-        windows = _lock_backend() == "msvcrt"
-        if not windows:
-            try:  # removed while still locked: a waiter then finds a new file
+        # POSIX: removed while still locked, so that a waiter then finds a new file.
+        # Windows removes no open file: after closing it, unless a waiter has opened it
+        # meanwhile (then it stays, and is theirs).
+        while_open = _lock_backend() != "msvcrt"
+        if while_open:
+            with suppress(OSError):
                 os.unlink(path)
-            except OSError:
-                pass
         _HELD.discard(fd)
         try:
             _unlock(fd)
         finally:
             os.close(fd)
-        if windows:  # Windows removes no file that is open: after closing it, unless a
-            try:     # waiter has opened it meanwhile (then it stays, and is theirs)
+        if not while_open:
+            with suppress(OSError):
                 os.unlink(path)
-            except OSError:
-                pass
