@@ -244,11 +244,9 @@ def external_inductance(f: Filament) -> float:
     a2 = f.wire_radius**2
     lines, arcs = f.line_segments, f.arc_rows
     own, arcs_lines, arcs_own = _sums(
-        ((_segments.neumann_self_sum, _segments.neumann_self_rows, (lines, f.wire_radius),
-          len(lines), None),
-         (_arcs.arcs_lines_sum, _arcs.arcs_lines_rows, (arcs, lines, a2), len(arcs),
-          len(lines)),
-         (_arcs.arcs_self_sum, _arcs.arcs_self_rows, (arcs, a2), len(arcs), None)),
+        ((_segments.neumann_self_rows, (lines, f.wire_radius), len(lines), None),
+         (_arcs.arcs_lines_rows, (arcs, lines, a2), len(arcs), len(lines)),
+         (_arcs.arcs_self_rows, (arcs, a2), len(arcs), None)),
         f"inductance of {f.name}")
     return MU0 / (4 * np.pi) * (own + 2 * arcs_lines + arcs_own)
 
@@ -256,20 +254,21 @@ def external_inductance(f: Filament) -> float:
 def _sums(sums, desc: str) -> list[float]:
     """The value of each Neumann sum of ``sums``, in chunks of rows if they are large.
 
-    ``sums`` holds (one-call kernel, rows kernel, arguments, rows, width): the rows
-    kernel adds rows lo..hi to a running total; ``width`` is the pairs of each row, or
-    None for a triangle (row i of n pairs with itself and the n - 1 - i after it). Up
-    to :data:`CHUNK_PAIRS` pairs in all, each sum is one call of its kernel; above, the
-    rows go in the chunks of :func:`_row_chunks`, with a progress bar over the pairs.
+    ``sums`` holds (rows kernel, arguments, rows, width): the kernel adds rows lo..hi to
+    a running total; ``width`` is the pairs of each row, or None for a triangle (row i
+    of n pairs with itself and the n - 1 - i after it). Up to :data:`CHUNK_PAIRS` pairs
+    in all, each sum is one call over all its rows (what its ``*_sum`` kernel does);
+    above, the rows go in the chunks of :func:`_row_chunks`, with a progress bar over
+    the pairs.
     """
     sizes = [rows * width if width is not None else rows * (rows + 1) // 2
              for *_, rows, width in sums]
     if sum(sizes) <= CHUNK_PAIRS:
-        return [whole(*args) for whole, _, args, _, _ in sums]
+        return [part(*args, 0, rows, 0.0) for part, args, rows, _ in sums]
     bar = progress(None, desc, "pair", total=sum(sizes))
     values = []
     try:
-        for _, part, args, rows, width in sums:
+        for part, args, rows, width in sums:
             total = 0.0
             for lo, hi, pairs in _row_chunks(rows, width):
                 total = part(*args, lo, hi, total)
@@ -406,14 +405,10 @@ def _neumann(a: Filament, b: Filament) -> float:
         return _far.far_neumann(*((coil_b, coil_a) if swap else (coil_a, coil_b)), mode)
     lines_a, lines_b, arcs_a, arcs_b = a.line_segments, b.line_segments, a.arc_rows, b.arc_rows
     lines, arcs_lines_b, arcs_lines_a, arcs = _sums(
-        ((_segments.neumann_sum, _segments.neumann_rows, (lines_a, lines_b), len(lines_a),
-          len(lines_b)),
-         (_arcs.arcs_lines_sum, _arcs.arcs_lines_rows, (arcs_a, lines_b, 0.0), len(arcs_a),
-          len(lines_b)),
-         (_arcs.arcs_lines_sum, _arcs.arcs_lines_rows, (arcs_b, lines_a, 0.0), len(arcs_b),
-          len(lines_a)),
-         (_arcs.arcs_arcs_sum, _arcs.arcs_arcs_rows, (arcs_a, arcs_b, 0.0), len(arcs_a),
-          len(arcs_b))),
+        ((_segments.neumann_rows, (lines_a, lines_b), len(lines_a), len(lines_b)),
+         (_arcs.arcs_lines_rows, (arcs_a, lines_b, 0.0), len(arcs_a), len(lines_b)),
+         (_arcs.arcs_lines_rows, (arcs_b, lines_a, 0.0), len(arcs_b), len(lines_a)),
+         (_arcs.arcs_arcs_rows, (arcs_a, arcs_b, 0.0), len(arcs_a), len(arcs_b))),
         f"mutual inductance of {a.name} and {b.name}")
     return lines + arcs_lines_b + arcs_lines_a + arcs
 
